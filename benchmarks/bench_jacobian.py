@@ -22,8 +22,8 @@ import pinocchio as pin
 import torch
 
 import ref_impl as ri
-from crosscheck import pinocchio_adapter as pa
-from crosscheck import pytorch_kinematics_adapter as pka
+from crosscheck.libraries import pinocchio as pa
+from crosscheck.libraries import pytorch_kinematics as pka
 from crosscheck.samples import DEFAULT_SEED, uniform_within_limits
 from ref_impl import accel, ik
 

@@ -33,7 +33,7 @@ def _cmd_report(args) -> int:
 
 def _cmd_crosscheck(args) -> int:
     from . import compare, render
-    from . import example_robot_data_adapter as era
+    from . import arms as era
     libraries = tuple(x for x in args.libraries.split(",") if x)
     results = [compare.run(ROBOTS[args.robot], n_random=args.n, seed=args.seed, libraries=libraries)]
     for arm in args.arm:

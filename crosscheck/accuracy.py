@@ -4,23 +4,25 @@ Within ε of a manifold a float64 determinant can be no better than the rounding
 allows: the relative condition number of a factor is about |θ|/ε.  For every factor of (4.1) and
 ε = 10⁻¹² … 10⁻¹ rad on both sides, this measures four ways of computing det ⁶J₆ (numpy's LU det
 of each library's Jacobian, the product of its singular values, (4.1) as printed, and (4.1) with
-the shoulder factor written as a function of the distance to its zero) and ref_impl's per-factor
+the elbow factor written as a function of the distance to its zero) and ref_impl's per-factor
 signed distances, as relative errors in units of u = 2⁻⁵³.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Sequence
 
 import mpmath
 import numpy as np
 
 import ref_impl as ri
 
+from . import libraries as lib
 from .samples import EPS_GRID, uniform_within_limits
 
 U = 2.0 ** -53
 DIGITS = 50
-FACTORS = ("wrist", "shoulder", "elbow")
+FACTORS = ("wrist", "elbow", "shoulder")
 DEFAULT_SEED = 5
 
 
@@ -53,7 +55,7 @@ def _rel(x: np.ndarray, ref: np.ndarray) -> np.ndarray:
 def near_manifold(robot: ri.Robot, factor: str, eps: np.ndarray, rng: np.random.Generator, n_base: int) -> np.ndarray:
     """Configurations (n_base, len(eps), 2, 6) at +ε and −ε from the manifold of `factor`."""
     base = uniform_within_limits(robot, n_base, rng)
-    if factor == "elbow":                                   # θ'2 where Θ'3** is real and simple
+    if factor == "shoulder":                                   # θ'2 where Θ'3** is real and simple
         R = np.hypot(robot.lambda4, robot.l3)
         cand = rng.uniform(-np.pi, np.pi, 64 * n_base)
         cand = cand[ri.theta3_double_star_discriminant(robot, cand) > (0.1 * R) ** 2]
@@ -62,7 +64,7 @@ def near_manifold(robot: ri.Robot, factor: str, eps: np.ndarray, rng: np.random.
     signed = np.stack([eps, -eps], axis=-1)                 # (len(eps), 2)
     if factor == "wrist":
         q[..., 4] = signed
-    elif factor == "shoulder":
+    elif factor == "elbow":
         q[..., 2] = ri.singular_theta3_star(robot) + signed
     else:
         q[..., 2] = ri.singular_theta3_double_star(robot, base[:, 1])[:, 0][:, None, None] + signed
@@ -78,17 +80,12 @@ class AccuracyRow:
 
 
 def measure(robot: ri.Robot = ri.IRB1400, eps: np.ndarray = EPS_GRID, n_base: int = 4, seed: int = DEFAULT_SEED,
-            libraries: bool = True) -> list[AccuracyRow]:
-    """The table: per factor and ε, the largest relative error of each way [u]."""
+            libraries: Sequence[str] | None = None) -> list[AccuracyRow]:
+    """The table: per factor and ε, the largest relative error of each way [u].  libraries: whose
+    ⁶J₆ (their `reference_provider`) is measured too; default every installed one, () none."""
     rng = np.random.default_rng(seed)
-    providers = {}
-    if libraries:
-        from . import pinocchio_adapter as pa
-        from . import pytorch_kinematics_adapter as pka
-        pin_model = pa.model_from_dh(robot)
-        pk_chain = pka.chain_exact(robot)
-        providers = {"LU det, Pinocchio J": lambda q: pa.jacobian(pin_model, q),
-                     "LU det, pytorch-kinematics J": lambda q: pka.jacobian_autodiff(pk_chain, q)}
+    selected = lib.available() if libraries is None else (lib.check_names(libraries) if len(libraries) else ())
+    providers = {f"LU det, {lib.get(n).title} J": lib.get(n).reference_provider(robot).jacobian for n in selected}
     rows = []
     for k, factor in enumerate(FACTORS):
         Q = near_manifold(robot, factor, eps, rng, n_base)

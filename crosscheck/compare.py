@@ -6,131 +6,33 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Callable, Sequence
+from typing import Sequence
 
 import numpy as np
 
 import ref_impl as ri
-from ref_impl.tolerances import (CHAIN_REL, FK_ROT_ATOL, RANK_RTOL, det_rounding_bound, fk_atol_mm, jacobian_atol,
-                                 jacobian_det_atol, SV_REL, sv_product_atol)
+from ref_impl.tolerances import RANK_RTOL, SV_REL, det_rounding_bound, jacobian_det_atol, sv_product_atol
 
+from . import libraries as lib
 from . import samples as smp
-from .units import MM_PER_M
-from .urdf import END_FRAME, SerialChain, float32_rounding_of_origins, parse_serial_chain, urdf_from_robot
+from .libraries import Provider
+from .tolerances import RESOLVED, SLOPE_BAND, SLOPE_FIT_MAX_EPS
+from .urdf import SerialChain, parse_serial_chain
 
-LIBRARIES = ("pinocchio", "pytorch_kinematics")
-
-#: Fit of log|det| against log ε for ε ≤ SLOPE_FIT_MAX_EPS.  Across the fit |det| departs from
-#: c·ε^order by a relative δ ≤ 1 %: the curvature of a factor, ≤ 10²·ε (a factor's second
-#: derivative over its first, ≤ reach/√D), is ≤ 1 % at ε = 10⁻⁴, and the rounding of (4.1) is
-#: ≤ δ_factor/(R·ε) ≈ 4·10⁻⁴ at ε = 10⁻¹².  That moves the least-squares slope over 8 decades
-#: by ≤ 2·δ/(ln 10 · 8) ≈ 10⁻³; SLOPE_BAND = 10⁻² keeps a ×10 margin.
-SLOPE_FIT_MAX_EPS = 1e-4
-SLOPE_BAND = 1e-2
-#: A library's determinant is "resolved" where it exceeds its rounding bound this many times
-#: (relative rounding ≤ 1 %); slopes and signs of a library's det are read only there.
-RESOLVED = 100.0
+def _selection(libraries: Sequence[str] | None) -> tuple[str, ...]:
+    """The libraries to compare with: every installed registered one by default."""
+    return lib.available() if libraries is None else lib.check_names(libraries)
 
 
-@dataclass(frozen=True)
-class Provider:
-    """One library and model path: its FK and ⁶J₆ in ref_impl's units and rows, and its bounds."""
-
-    library: str
-    path: str
-    fk: Callable[[np.ndarray], np.ndarray]
-    jacobian: Callable[[np.ndarray], np.ndarray]
-    fk_atol_mm: float
-    fk_rot_atol: float
-    jac_atol: np.ndarray          # (6, 1): mm for the linear rows, 1 for the angular rows
-    tolerance_note: str
-
-
-def float32_origin_atol(chain: SerialChain, reach_mm: float) -> tuple[float, float, np.ndarray, str]:
-    """Bounds for a chain whose URDF origins were read as float32 (pytorch-kinematics 0.10).
-
-    With Σδrpy [rad] and Σδxyz [mm] the exact rounding of the origins of this URDF, every point of
-    the chain moves by ≤ Σδxyz + Σδrpy·reach and every axis turns by ≤ Σδrpy; a linear Jacobian
-    entry ω × r then moves by ≤ |δr| + |δω|·reach.  Added to the float64 bounds.
-    """
-    drpy, dxyz_m = float32_rounding_of_origins(chain)
-    dxyz = dxyz_m * MM_PER_M
-    move = dxyz + drpy * reach_mm
-    jac = chain_jacobian_atol(reach_mm) + np.array([[move + drpy * reach_mm]] * 3 + [[drpy]] * 3)
-    note = f"float64 bound + float32 origins (Σδrpy = {drpy:.2e} rad, Σδxyz = {dxyz:.2e} mm)"
-    return CHAIN_REL * reach_mm + move, FK_ROT_ATOL + drpy, jac, note
-
-
-def chain_jacobian_atol(reach_mm: float) -> np.ndarray:
-    """(6, 1) entry bounds of a float64 body Jacobian of a chain of that reach: CHAIN_REL·reach for
-    the linear rows [mm], CHAIN_REL for the angular rows (as `jacobian_atol`)."""
-    return np.array([[CHAIN_REL * reach_mm]] * 3 + [[CHAIN_REL]] * 3)
-
-
-def chain_reach_mm(chain: SerialChain) -> float:
-    """Σ‖xyz‖ of the chain's origins [mm]: bounds |p| and every moment arm, like `Robot.reach_mm`."""
-    return float(np.linalg.norm(chain.xyz, axis=1).sum() * MM_PER_M)
-
-
-def _library_providers(libraries, pin_models, pk_chains, f64, pk_urdf_bounds) -> list[Provider]:
-    out = []
-    if "pinocchio" in libraries:
-        from . import pinocchio_adapter as pa
-        for m in pin_models():
-            out.append(Provider("pinocchio", m.path, lambda q, m=m: pa.forward_kinematics(m, q),
-                                lambda q, m=m: pa.jacobian(m, q), *f64))
-    if "pytorch_kinematics" in libraries:
-        from . import pytorch_kinematics_adapter as pka
-        for c in pk_chains():
-            bounds = pk_urdf_bounds if c.path == "urdf" else f64
-            out.append(Provider("pytorch_kinematics", f"{c.path}/jacobian()", lambda q, c=c: pka.forward_kinematics(c, q),
-                                lambda q, c=c: pka.jacobian_library(c, q), *bounds))
-            out.append(Provider("pytorch_kinematics", f"{c.path}/autodiff", lambda q, c=c: pka.forward_kinematics(c, q),
-                                lambda q, c=c: pka.jacobian_autodiff(c, q), *bounds))
-    return out
-
-
-def _check_libraries(libraries: Sequence[str]) -> None:
-    unknown = set(libraries) - set(LIBRARIES)
-    if unknown:
-        raise ValueError(f"libraries must be among {LIBRARIES}, got {sorted(unknown)}")
-
-
-def providers(robot: ri.Robot, libraries: Sequence[str] = LIBRARIES) -> list[Provider]:
-    """Every library × model path × Jacobian kind for `robot`."""
-    _check_libraries(libraries)
-    f64 = (fk_atol_mm(robot), FK_ROT_ATOL, jacobian_atol(robot), "float64 chain bound (CHAIN_REL·reach)")
-    urdf_chain = parse_serial_chain(urdf_from_robot(robot), END_FRAME)
-
-    def pin_models():
-        from . import pinocchio_adapter as pa
-        return pa.models(robot)
-
-    def pk_chains():
-        from . import pytorch_kinematics_adapter as pka
-        return pka.chains(robot)
-
-    return _library_providers(libraries, pin_models, pk_chains, f64, float32_origin_atol(urdf_chain, robot.reach_mm))
+def providers(robot: ri.Robot, libraries: Sequence[str] | None = None) -> list[Provider]:
+    """Every library × model path × Jacobian kind for `robot` (default: every installed library)."""
+    return [p for name in _selection(libraries) for p in lib.get(name).providers(robot)]
 
 
 def chain_providers(urdf_text: str, tip: str, chain: SerialChain,
-                    libraries: Sequence[str] = LIBRARIES) -> list[Provider]:
-    """Providers for any serial URDF chain: Pinocchio from the URDF (other joints locked),
-    pytorch-kinematics from the URDF and built exactly from the placements `chain` read."""
-    _check_libraries(libraries)
-    reach = chain_reach_mm(chain)
-    f64 = (CHAIN_REL * reach, FK_ROT_ATOL, chain_jacobian_atol(reach), "float64 chain bound (CHAIN_REL·reach)")
-
-    def pin_models():
-        from . import pinocchio_adapter as pa
-        return [pa.model_from_urdf(urdf_text, tip, joints=chain.joint_names)]
-
-    def pk_chains():
-        from . import pytorch_kinematics_adapter as pka
-        return [pka.chain_from_urdf(urdf_text, tip),
-                pka.chain_from_placements(chain.placements, chain.axes, chain.tip, tip)]
-
-    return _library_providers(libraries, pin_models, pk_chains, f64, float32_origin_atol(chain, reach))
+                    libraries: Sequence[str] | None = None) -> list[Provider]:
+    """Providers for any serial URDF chain, from every library that reads URDF chains."""
+    return [p for name in _selection(libraries) for p in lib.get(name).chain_providers(urdf_text, tip, chain)]
 
 
 def _p99(x: np.ndarray) -> float:
@@ -162,6 +64,7 @@ class Record:
     tolerance_note: str = ""
     near: dict = field(default_factory=dict)   # near-singular measurements (empty for random)
     has_det: bool = True                       # False for chains without a closed-form determinant
+    float32_origins: bool = False              # the library read the URDF origins as float32
 
     @property
     def jac_ok(self) -> bool:
@@ -263,7 +166,7 @@ def _fk_and_entries(name: str, p: Provider, s: smp.SampleSet, T_ref: np.ndarray,
     rec = Record(name, p.library, p.path, s.name, len(s.q), pos, rot,
                  pos <= p.fk_atol_mm and rot <= p.fk_rot_atol,
                  lin_atol_mm=float(p.jac_atol[0, 0]), ang_atol=float(p.jac_atol[3, 0]),
-                 tolerance_note=p.tolerance_note)
+                 tolerance_note=p.tolerance_note, float32_origins=p.bounds.float32_origins)
     if not rec.fk_ok:
         return rec, None, None
     J = p.jacobian(s.q)
@@ -284,7 +187,7 @@ def compare(robot: ri.Robot, p: Provider, s: smp.SampleSet,
     if J is None:
         return rec
     factors = ri.singular_factors(robot, s.q)
-    det41 = ri.jacobian_det(robot, s.q)                          # (4.1), shoulder factor in distance form
+    det41 = ri.jacobian_det(robot, s.q)                          # (4.1), elbow factor in distance form
     det41_atol = jacobian_det_atol(robot, factors)               # the printed form's bound, which covers it
     det_lu = np.linalg.det(J)
     sv = np.linalg.svd(J, compute_uv=False)
@@ -325,7 +228,7 @@ class CrosscheckResult:
 
 
 def run(robot: ri.Robot = ri.IRB1400, n_random: int | None = None, seed: int = smp.DEFAULT_SEED,
-        libraries: Sequence[str] = LIBRARIES, n_base: int = smp.DEFAULT_N_BASE) -> CrosscheckResult:
+        libraries: Sequence[str] | None = None, n_base: int = smp.DEFAULT_N_BASE) -> CrosscheckResult:
     """Every provider on the random set and on every near-singular set of `robot`."""
     n_random = smp.n_random_default() if n_random is None else n_random
     rng = np.random.default_rng(seed)
@@ -336,7 +239,7 @@ def run(robot: ri.Robot = ri.IRB1400, n_random: int | None = None, seed: int = s
 
 
 def run_chain(name: str, urdf_text: str, tip: str, n_random: int | None = None, seed: int = smp.DEFAULT_SEED,
-              libraries: Sequence[str] = LIBRARIES) -> CrosscheckResult:
+              libraries: Sequence[str] | None = None) -> CrosscheckResult:
     """The general method on any serial URDF arm (axes other than z) against every library, on
     configurations uniform within its URDF limits (clipped to ±π for continuous joints)."""
     n_random = smp.n_random_default() if n_random is None else n_random

@@ -80,7 +80,7 @@ def scenarios(robot: ri.Robot = ri.IRB1400, seed: int = SCENARIO_SEED) -> list[S
     theta2 = math.radians(45.0)
     theta3 = float(ri.singular_theta3_double_star(robot, theta2)[0])
     q_wrist = np.array([0.0, 0.3, -0.2, 0.0, 0.0, 0.0])
-    q_elbow = np.array([0.0, theta2, theta3, 0.0, math.pi / 2, 0.0])
+    q_shoulder = np.array([0.0, theta2, theta3, 0.0, math.pi / 2, 0.0])
     in_plane = [0.6, 0.0, -0.8]
     out = []
     q0 = np.zeros(6)
@@ -90,12 +90,12 @@ def scenarios(robot: ri.Robot = ri.IRB1400, seed: int = SCENARIO_SEED) -> list[S
                         None, True, "starts at θ' = 0, where θ'5 = 0 makes ⁶J₆ exactly singular"))
     out.append(_through(robot, "wrist: through θ'5 = 0", q_wrist, in_plane, [0, 0, 0, 0, 0.05, 0],
                         description="a via-point is the wrist-singular pose; θ'4 = θ'6 = 0 throughout"))
-    out.append(_through(robot, "elbow: through Θ'3(1)** (Fig. 6)", q_elbow, [1.0, 0, 0], [0, 0, 0.02, 0, 0, 0],
+    out.append(_through(robot, "shoulder: through Θ'3(1)** (Fig. 6)", q_shoulder, [1.0, 0, 0], [0, 0, 0.02, 0, 0, 0],
                         description="O4 crosses the z0 axis in the arm's plane"))
     out.append(_through(robot, "wrist: 1 mm beside θ'5 = 0", q_wrist, in_plane, [0, 0, 0, 0, 0.05, 0],
                         offset=[0, NEAR_OFFSET_MM, 0], check_limits=False,
                         description="θ'4 and θ'6 swing by about 180° within a few via-points (joint limits not enforced)"))
-    out.append(_through(robot, "elbow: 1 mm beside Θ'3(1)**", q_elbow, [1.0, 0, 0], [0, 0, 0.02, 0, 0, 0],
+    out.append(_through(robot, "shoulder: 1 mm beside Θ'3(1)**", q_shoulder, [1.0, 0, 0], [0, 0, 0.02, 0, 0, 0],
                         offset=[0, NEAR_OFFSET_MM, 0], check_limits=False,
                         description="θ'1 swings by about 180° as O4 passes the z0 axis (joint limits not enforced)"))
     rng = np.random.default_rng(seed)

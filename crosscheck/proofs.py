@@ -288,7 +288,7 @@ def prove_special_l3_zero(J_det_table) -> list[Verdict]:
         _verdict("l3 = 0: det ⁶J₆ = −l2 λ4 S5 C3 (l1 − l2S2 + λ4C23)", "(4.1), l3 = 0", printed_det - expected),
         Verdict("l3 = 0: Θ'3* = ±90° (arctg(λ4/0)); Θ'3** = ±arccos((l2S2 − l1)/λ4) − θ'2", "(4.2), l3 = 0", NOTE,
                 sp.sstr(sp.factor(parse("lam4", table) ** 2 - K ** 2)),
-                "the shoulder factor is λ4C3: zero at θ'3 = ±90°; the elbow roots exist iff |l2S2 − l1| ≤ λ4"),
+                "the elbow factor is λ4C3: zero at θ'3 = ±90°; the shoulder roots exist iff |l2S2 − l1| ≤ λ4"),
     ]
 
 

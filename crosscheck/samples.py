@@ -63,7 +63,7 @@ def random_set(robot: ri.Robot, n: int, rng: np.random.Generator) -> SampleSet:
     return SampleSet("random", q, within_limits=np.ones(n, bool))
 
 
-def _elbow_theta2(robot: ri.Robot, n: int, rng: np.random.Generator) -> np.ndarray:
+def _shoulder_theta2(robot: ri.Robot, n: int, rng: np.random.Generator) -> np.ndarray:
     """θ'₂ where Θ'₃** is real: within the limits if possible, else anywhere."""
     for lo, hi in (tuple(robot.limits_array[1]), (-math.pi, math.pi)):
         cand = rng.uniform(lo, hi, 64 * n)
@@ -73,8 +73,8 @@ def _elbow_theta2(robot: ri.Robot, n: int, rng: np.random.Generator) -> np.ndarr
     raise ValueError(f"{robot.name}: Θ'3** is real for no θ'2")
 
 
-def _shoulder_elbow_theta2(robot: ri.Robot, root: int) -> float | None:
-    """θ'₂ where Θ'₃*(root) also zeroes the elbow factor: S₂ = l₁/(l₂ ± R)."""
+def _elbow_shoulder_theta2(robot: ri.Robot, root: int) -> float | None:
+    """θ'₂ where Θ'₃*(root) also zeroes the shoulder factor: S₂ = l₁/(l₂ ± R)."""
     theta3 = ri.theta3_star_roots(robot)[root]
     # at Θ'3*: −l3S23 + λ4C23 = −S2 (l3C3 + λ4S3), so the factor is l1 − (l2 + l3C3 + λ4S3) S2
     k = robot.l2 + robot.l3 * math.cos(theta3) + robot.lambda4 * math.sin(theta3)
@@ -87,8 +87,8 @@ def near_singular_sets(robot: ri.Robot, rng: np.random.Generator, eps: np.ndarra
                        n_base: int = DEFAULT_N_BASE) -> list[SampleSet]:
     """Sets approaching each factor of (4.1) and pairs of them, at ±ε and ε = 0.
 
-    wrist: θ'₅ = ±ε; shoulder(k): θ'₃ = Θ'₃*(k) ± ε, k = 1, 2 (Θ'₃* and Θ'₃* ∓ π); elbow(k):
-    θ'₃ = Θ'₃(k)**(θ'₂) ± ε; pairs: wrist + shoulder(1), wrist + elbow(1), shoulder(1) + elbow
+    wrist: θ'₅ = ±ε; elbow(k): θ'₃ = Θ'₃*(k) ± ε, k = 1, 2 (Θ'₃* and Θ'₃* ∓ π); shoulder(k):
+    θ'₃ = Θ'₃(k)**(θ'₂) ± ε; pairs: wrist + elbow(1), wrist + shoulder(1), elbow(1) + shoulder
     (θ'₂ chosen so both vanish).  Base configurations uniform within limits for the other joints.
     """
     eps = np.asarray(eps, dtype=np.float64)
@@ -112,23 +112,23 @@ def near_singular_sets(robot: ri.Robot, rng: np.random.Generator, eps: np.ndarra
     for k in (0, 1):
         b = uniform_within_limits(robot, n_base, rng)
         b[:, 2] = star[k]
-        build(f"shoulder({k + 1})", ("shoulder",), b, [2])
+        build(f"elbow({k + 1})", ("elbow",), b, [2])
     for k in (0, 1):
         b = uniform_within_limits(robot, n_base, rng)
-        b[:, 1] = _elbow_theta2(robot, n_base, rng)
+        b[:, 1] = _shoulder_theta2(robot, n_base, rng)
         b[:, 2] = ri.singular_theta3_double_star(robot, b[:, 1])[:, k]
-        build(f"elbow({k + 1})", ("elbow",), b, [2])
+        build(f"shoulder({k + 1})", ("shoulder",), b, [2])
     b = uniform_within_limits(robot, n_base, rng)
     b[:, 2], b[:, 4] = star[0], 0.0
-    build("wrist+shoulder(1)", ("wrist", "shoulder"), b, [2, 4])
+    build("wrist+elbow(1)", ("wrist", "elbow"), b, [2, 4])
     b = uniform_within_limits(robot, n_base, rng)
-    b[:, 1] = _elbow_theta2(robot, n_base, rng)
+    b[:, 1] = _shoulder_theta2(robot, n_base, rng)
     b[:, 2] = ri.singular_theta3_double_star(robot, b[:, 1])[:, 0]
     b[:, 4] = 0.0
-    build("wrist+elbow(1)", ("wrist", "elbow"), b, [2, 4])
-    theta2 = _shoulder_elbow_theta2(robot, 0)
+    build("wrist+shoulder(1)", ("wrist", "shoulder"), b, [2, 4])
+    theta2 = _elbow_shoulder_theta2(robot, 0)
     if theta2 is not None:
         b = uniform_within_limits(robot, n_base, rng)
         b[:, 1], b[:, 2] = theta2, star[0]
-        build("shoulder(1)+elbow", ("shoulder", "elbow"), b, [2])   # θ'3 leaves both loci at once
+        build("elbow(1)+shoulder", ("elbow", "shoulder"), b, [2])   # θ'3 leaves both loci at once
     return sets

@@ -103,17 +103,17 @@ def section4_claims(robot: ri.Robot = ri.IRB1400) -> list[Claim]:
                             f"FK displacement of O7; the bound Δ(λ6 + λ7) = {_fmt(delta * (robot.lambda6 + GRIPPER_LAMBDA7_MM))} mm "
                             "is tight: O7 turns about z4 at radius λ6 + λ7 in every configuration"))
 
-    # Fig. 5: the shoulder factor λ4C3 − l3S3
+    # Fig. 5: the elbow factor λ4C3 − l3S3
     star = ri.singular_theta3_star(robot)
     lim3 = robot.limits_array[2]
     reach = ri.locus_reachability(robot)
     claims.append(_at_printed_precision("theta3_star", math.degrees(star),
-                                        f"{'outside' if not reach['shoulder']['reachable'] else 'inside'} "
+                                        f"{'outside' if not reach['elbow']['reachable'] else 'inside'} "
                                         f"[{math.degrees(lim3[0]):.0f}°, {math.degrees(lim3[1]):.0f}°], as printed; "
                                         f"the other zero Θ'3* − 180° = {math.degrees(ri.theta3_star_roots(robot)[1]):.7f}° "
                                         "(not printed) is outside too"))
 
-    # Fig. 6: the elbow factor −l2S2 − l3S23 + λ4C23 + l1
+    # Fig. 6: the shoulder factor −l2S2 − l3S23 + λ4C23 + l1
     q6 = [fig6_configuration(robot, k) for k in (0, 1)]
     claims.append(_at_printed_precision("theta3_dstar_1", math.degrees(q6[0][2])))
     inside2 = lim3[0] <= q6[1][2] <= lim3[1]

@@ -73,6 +73,11 @@ class SerialChain:
     rpy: np.ndarray            # (k, 3) every origin rpy met on the way, as written [rad]
     xyz: np.ndarray            # (k, 3) every origin xyz met on the way, as written [m]
 
+    @property
+    def reach_mm(self) -> float:
+        """Σ‖xyz‖ of the chain's origins [mm]: bounds |p| and every moment arm, like `Robot.reach_mm`."""
+        return float(np.linalg.norm(self.xyz, axis=1).sum() * MM_PER_M)
+
     def link_matrices(self, q) -> np.ndarray:
         """Aᵢ = Rot(uᵢ, qᵢ) Pᵢ₊₁ (P after the last joint = tip), in the frame that joint i turns:
         T_tip = P₁ A₁ ⋯ Aₙ.  q (..., n) [rad] → (..., n, 4, 4) [mm]."""
@@ -154,14 +159,6 @@ def parse_serial_chain(urdf_text: str, tip: str, root: str | None = None) -> Ser
         raise ValueError(f"no moving joint between the root and {tip!r}")
     return SerialChain(tuple(names), np.array(placements), np.array(axes), pending, np.array(lower),
                        np.array(upper), np.array(rpys), np.array(xyzs))
-
-
-def float32_rounding_of_origins(chain: SerialChain) -> tuple[float, float]:
-    """(Σ|rpy − float32(rpy)| [rad], Σ|xyz − float32(xyz)| [m]) over the chain's origins: what a
-    parser that reads origins as float32 (pytorch-kinematics 0.10) loses."""
-    drpy = np.abs(chain.rpy - chain.rpy.astype(np.float32).astype(np.float64)).sum()
-    dxyz = np.abs(chain.xyz - chain.xyz.astype(np.float32).astype(np.float64)).sum()
-    return float(drpy), float(dxyz)
 
 
 def urdf_from_vendor_chain(chain) -> str:

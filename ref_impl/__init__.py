@@ -8,7 +8,7 @@ from .kinematics import (axis_angle_matrix, dh_transform, forward_kinematics, fo
 from .robot import IRB1400, Robot, as_joint_array, check_within_limits, within_limits
 from . import ik, robots
 from .singularities import (dimensionless_jacobian, jacobian_det, jacobian_det_printed, jacobian_rank,
-                            shoulder_distance, theta3_star_dd, locus_reachability, minimal_increment, singular_distances,
+                            elbow_distance, theta3_star_dd, locus_reachability, minimal_increment, singular_distances,
                             singular_factors, singular_theta3_double_star, singular_theta3_star,
                             theta3_double_star_discriminant, theta3_star_roots, vanishing_factors)
 
@@ -18,7 +18,7 @@ __all__ = [
     "axis_angle_matrix", "dh_transform", "link_matrices", "link_matrices_from_dh", "gripper_matrix", "partial_chain",
     "forward_kinematics", "forward_kinematics_closed_form", "gripper_pose",
     "jacobian", "jacobian_general", "jacobian_from_links", "gripper_to_flange_differentials",
-    "jacobian_det", "jacobian_det_printed", "shoulder_distance", "theta3_star_dd", "jacobian_rank", "dimensionless_jacobian", "singular_factors", "singular_distances", "vanishing_factors",
+    "jacobian_det", "jacobian_det_printed", "elbow_distance", "theta3_star_dd", "jacobian_rank", "dimensionless_jacobian", "singular_factors", "singular_distances", "vanishing_factors",
     "singular_theta3_star", "theta3_star_roots", "singular_theta3_double_star",
     "theta3_double_star_discriminant", "locus_reachability", "minimal_increment",
 ]

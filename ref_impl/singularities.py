@@ -16,7 +16,7 @@ from .robot import Robot, as_joint_array, require_robot
 from .tolerances import RANK_RTOL
 
 #: Index of each factor of (4.1) in the arrays returned below.
-WRIST, SHOULDER, ELBOW = 0, 1, 2
+WRIST, ELBOW, SHOULDER = 0, 1, 2
 #: Names of the factors of (4.1), in that order.
 FACTOR_NAMES = ("S5", "lambda4*C3 - l3*S3", "-l2*S2 - l3*S23 + lambda4*C23 + l1")
 
@@ -47,14 +47,14 @@ def jacobian_det_printed(robot: Robot, q: Any) -> np.ndarray:
     (relative error ≈ u/ε at distance ε); `jacobian_det` avoids that.
     """
     f = singular_factors(robot, q)
-    return -robot.l2 * f[..., WRIST] * f[..., SHOULDER] * f[..., ELBOW]
+    return -robot.l2 * f[..., WRIST] * f[..., ELBOW] * f[..., SHOULDER]
 
 
 def jacobian_det(robot: Robot, q: Any) -> np.ndarray:
-    """det ⁶J₆, Eq. (4.1), −l₂ S₅ (λ₄C₃ − l₃S₃)(−l₂S₂ − l₃S₂₃ + λ₄C₂₃ + l₁), with the shoulder
+    """det ⁶J₆, Eq. (4.1), −l₂ S₅ (λ₄C₃ − l₃S₃)(−l₂S₂ − l₃S₂₃ + λ₄C₂₃ + l₁), with the elbow
     factor written as a function of the distance to its zero: λ₄C₃ − l₃S₃ = −R sin(θ'₃ − Θ'₃*),
     R = √(λ₄² + l₃²), Θ'₃* held as a sum of two doubles (`theta3_star_dd`), so that it is accurate
-    to a few u at every distance; S₅ is too; the elbow factor keeps the printed form.
+    to a few u at every distance; S₅ is too; the shoulder factor keeps the printed form.
 
     q : (..., 6) θ' [rad].  Returns (...) [mm³].
     """
@@ -65,8 +65,8 @@ def jacobian_det(robot: Robot, q: Any) -> np.ndarray:
     R = _forearm_radius(robot)
     S2, S5 = np.sin(q[..., 1]), np.sin(q[..., 4])
     S23, C23 = np.sin(q[..., 1] + q[..., 2]), np.cos(q[..., 1] + q[..., 2])
-    elbow = -robot.l2 * S2 - robot.l3 * S23 + robot.lambda4 * C23 + robot.l1
-    return -robot.l2 * S5 * (R * shoulder_distance(robot, q[..., 2])) * elbow
+    shoulder = -robot.l2 * S2 - robot.l3 * S23 + robot.lambda4 * C23 + robot.l1
+    return -robot.l2 * S5 * (R * elbow_distance(robot, q[..., 2])) * shoulder
 
 
 def _forearm_radius(robot: Robot) -> float:
@@ -105,7 +105,7 @@ def _decimal_to_dd(x: Decimal) -> tuple[float, float]:
 
 
 @functools.lru_cache(maxsize=256)
-def _shoulder_zeros_decimal(robot: Robot) -> tuple[Decimal, Decimal]:
+def _elbow_zeros_decimal(robot: Robot) -> tuple[Decimal, Decimal]:
     """(Z, Θ'₃*) to _DIGITS digits: Z = atan2(λ₄, l₃) ∈ (−π, π], for which λ₄C₃ − l₃S₃ = −R sin(θ'₃ − Z)
     exactly, and the printed branch Θ'₃* = arctg(λ₄/l₃) ∈ (−π/2, π/2] (Z or Z ∓ π)."""
     _forearm_radius(robot)
@@ -125,17 +125,17 @@ def _shoulder_zeros_decimal(robot: Robot) -> tuple[Decimal, Decimal]:
 
 def theta3_star_dd(robot: Robot) -> tuple[float, float]:
     """Θ'₃* (the printed branch) as an unevaluated sum hi + lo of two doubles [rad]."""
-    return _decimal_to_dd(_shoulder_zeros_decimal(robot)[1])
+    return _decimal_to_dd(_elbow_zeros_decimal(robot)[1])
 
 
 #: π as a sum of two doubles.
 _PI_HI, _PI_LO = math.pi, 1.2246467991473532e-16
 
 
-def shoulder_distance(robot: Robot, theta3: Any) -> np.ndarray:
+def elbow_distance(robot: Robot, theta3: Any) -> np.ndarray:
     """(λ₄C₃ − l₃S₃)/R = −sin(θ'₃ − Z), Z = atan2(λ₄, l₃), evaluated from the nearest zero Z + kπ
     held in double-double, so accurate to a few u relative at every distance [dimensionless]."""
-    hi, lo = _decimal_to_dd(_shoulder_zeros_decimal(robot)[0])
+    hi, lo = _decimal_to_dd(_elbow_zeros_decimal(robot)[0])
     t = np.asarray(theta3, dtype=np.float64) - hi           # exact near the zero (Sterbenz)
     k = np.round(t / _PI_HI)
     t = (t - k * _PI_HI) - (lo + k * _PI_LO)                # k ∈ {−2 … 2}: k·π_hi is exact
@@ -197,13 +197,13 @@ def singular_distances(robot: Robot, q: Any) -> np.ndarray:
     """Signed dimensionless distances to the singular manifolds, (..., 3): [S₅, (λ₄C₃ − l₃S₃)/R, r/R].
 
     R = √(λ₄² + l₃²).  The first two are sines of the angular distance to Θ'₅* and Θ'₃* (the second
-    by `shoulder_distance`, accurate to a few u); the third, the printed elbow factor over R, is a
+    by `elbow_distance`, accurate to a few u); the third, the printed shoulder factor over R, is a
     lower bound on the angular distance in θ'₃ to Θ'₃** (|∂r/∂θ'₃| ≤ R).
     """
     q = as_joint_array(q)
     R = _forearm_radius(robot)
     f = singular_factors(robot, q)
-    return np.stack([f[..., WRIST], shoulder_distance(robot, q[..., 2]), f[..., ELBOW] / R], axis=-1)
+    return np.stack([f[..., WRIST], elbow_distance(robot, q[..., 2]), f[..., SHOULDER] / R], axis=-1)
 
 
 def vanishing_factors(robot: Robot, q: Any, tol: float) -> np.ndarray:
@@ -226,7 +226,7 @@ REACHABILITY_GRID = 20001
 def locus_reachability(robot: Robot, n_grid: int = REACHABILITY_GRID) -> dict[str, dict[str, Any]]:
     """Which singular loci of (4.2) lie within the joint limits of `robot`.
 
-    Returns, per locus ("wrist" θ'₅ = 0 or ±π, "shoulder" Θ'₃*, "elbow" Θ'₃**): ``reachable``
+    Returns, per locus ("wrist" θ'₅ = 0 or ±π, "elbow" Θ'₃*, "shoulder" Θ'₃**): ``reachable``
     (bool) and the angles concerned [rad].  Θ'₃** is scanned on ``n_grid`` values of θ'₂ across
     its limits, both roots; ``theta2_range`` is the reachable θ'₂ interval hull on that grid.
     """
@@ -241,8 +241,8 @@ def locus_reachability(robot: Robot, n_grid: int = REACHABILITY_GRID) -> dict[st
     reach_any = dstar_in.any(axis=-1)
     return {
         "wrist": {"reachable": bool(wrist_in.any()), "theta5": wrist_zeros[wrist_in]},
-        "shoulder": {"reachable": bool(star_in.any()), "theta3_star": star, "within": star_in},
-        "elbow": {
+        "elbow": {"reachable": bool(star_in.any()), "theta3_star": star, "within": star_in},
+        "shoulder": {
             "reachable": bool(reach_any.any()),
             "root_reachable": dstar_in.any(axis=0),
             "theta2_range": (float(theta2[reach_any].min()), float(theta2[reach_any].max()))

@@ -1,7 +1,7 @@
 """The command line: subcommands, help, and a non-zero exit naming a failed check."""
 import pytest
 
-from crosscheck import pinocchio_adapter
+from crosscheck.libraries import pinocchio as pinocchio_adapter
 from crosscheck.__main__ import main
 
 

@@ -4,8 +4,9 @@ import pytest
 
 import ref_impl as ri
 from crosscheck import compare, samples
-from crosscheck import example_robot_data_adapter as era
-from crosscheck import pytorch_kinematics_adapter as pka
+from crosscheck import arms as era
+from crosscheck.libraries import pytorch_kinematics as pka
+from crosscheck.tolerances import float32_origin_bounds
 from crosscheck.urdf import END_FRAME, parse_serial_chain, urdf_from_robot
 from ref_impl.tolerances import fk_atol_mm
 
@@ -32,8 +33,8 @@ def test_crosscheck_covers_every_library_path_and_set(result):
                          ("pytorch_kinematics", "urdf/jacobian()"), ("pytorch_kinematics", "urdf/autodiff"),
                          ("pytorch_kinematics", "exact/jacobian()"), ("pytorch_kinematics", "exact/autodiff")}
     sets = {r.sample_set for r in result.records}
-    assert {"random", "wrist", "shoulder(1)", "shoulder(2)", "elbow(1)", "elbow(2)",
-            "wrist+shoulder(1)", "wrist+elbow(1)"} <= sets
+    assert {"random", "wrist", "elbow(1)", "elbow(2)", "shoulder(1)", "shoulder(2)",
+            "wrist+elbow(1)", "wrist+shoulder(1)"} <= sets
 
 
 def test_crosscheck_fk_of_every_model_agrees_first(result):
@@ -84,7 +85,8 @@ def test_crosscheck_pytorch_kinematics_urdf_keeps_float32_origins():
     T_ref = ri.forward_kinematics(robot, q)
     urdf_err = np.abs(pka.forward_kinematics(pka.chain_from_urdf(urdf_from_robot(robot)), q) - T_ref)[:, :3, 3].max()
     exact_err = np.abs(pka.forward_kinematics(pka.chain_exact(robot), q) - T_ref)[:, :3, 3].max()
-    f32_bound = compare.float32_origin_atol(parse_serial_chain(urdf_from_robot(robot), END_FRAME), robot.reach_mm)[0]
+    chain = parse_serial_chain(urdf_from_robot(robot), END_FRAME)
+    f32_bound = float32_origin_bounds(chain.rpy, chain.xyz, robot.reach_mm).fk_atol_mm
     assert exact_err <= fk_atol_mm(robot) < urdf_err <= f32_bound
 
 

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from crosscheck import compare
-from crosscheck import pinocchio_adapter as pa
+from crosscheck.libraries import pinocchio as pa
 from crosscheck.urdf import urdf_from_vendor_chain
 from ref_impl import robots as rb
 from ref_impl.tolerances import FK_ROT_ATOL, fk_atol_mm, jacobian_atol

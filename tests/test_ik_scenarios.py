@@ -8,7 +8,7 @@ from crosscheck.paper import SECTION4
 from ref_impl import ik
 from ref_impl.tolerances import FK_ROT_ATOL, fk_atol_mm
 
-SINGULAR = ("wrist: from the singular home (Fig. 4)", "wrist: through θ'5 = 0", "elbow: through Θ'3(1)** (Fig. 6)")
+SINGULAR = ("wrist: from the singular home (Fig. 4)", "wrist: through θ'5 = 0", "shoulder: through Θ'3(1)** (Fig. 6)")
 
 
 @pytest.fixture(scope="module")
@@ -61,7 +61,7 @@ def test_random_lins_succeed_for_every_method(records):
 def test_near_singular_lins_demand_joint_speeds_above_the_limits(records):
     # Section 5's last paragraphs: near a singular via-point the iteration converges, but the joint
     # increments exceed what the actuators can do in one time step
-    for scenario in ("wrist: 1 mm beside θ'5 = 0", "elbow: 1 mm beside Θ'3(1)**"):
+    for scenario in ("wrist: 1 mm beside θ'5 = 0", "shoulder: 1 mm beside Θ'3(1)**"):
         r = records[(scenario, "guarded")]
         assert r.success and r.joint_speed_ratio > 1 and r.guard_events == 0
 

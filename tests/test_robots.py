@@ -76,9 +76,9 @@ def test_irb1400_ranges_and_abb_sign_convention():
         robot = dataclasses.replace(ri.IRB1400, limits=tuple(
             (math.radians(lo), math.radians(hi)) if i == 2 else ri.IRB1400.limits[i] for i in range(6)))
         reach = ri.locus_reachability(robot)
-        assert (reach["wrist"]["reachable"], reach["shoulder"]["reachable"], reach["elbow"]["reachable"]) == \
+        assert (reach["wrist"]["reachable"], reach["elbow"]["reachable"], reach["shoulder"]["reachable"]) == \
                (True, False, True)
-        assert reach["elbow"]["root_reachable"].tolist() == [True, False]
+        assert reach["shoulder"]["root_reachable"].tolist() == [True, False]
 
 
 def test_unknown_vendor_chain():

@@ -7,7 +7,7 @@ from hypothesis import strategies as st
 
 import ref_impl as ri
 from crosscheck.paper import ENCODER_COUNTS, FIG6_THETA_DEG, GEAR_RATIO, SECTION4
-from ref_impl.singularities import ELBOW, SHOULDER, WRIST
+from ref_impl.singularities import SHOULDER, ELBOW, WRIST
 from ref_impl.tolerances import (det_rounding_bound, factor_atol_mm, jacobian_atol, jacobian_det_atol,
                                  root_atol_rad)
 
@@ -51,21 +51,21 @@ def test_det_4_1_for_any_signed_robot(l1, l2, l3, lambda4, lambda6, q):
     assert abs(np.linalg.det(J) - ri.jacobian_det(robot, q)) <= _det_bound(robot, q, J)
 
 
-def test_theta3_star_roots_zero_the_shoulder_factor(robot):
+def test_theta3_star_roots_zero_the_elbow_factor(robot):
     q = np.zeros((2, 6))
     q[:, 2] = ri.theta3_star_roots(robot)
-    assert np.all(np.abs(ri.singular_factors(robot, q)[:, SHOULDER]) <= _root_atol(robot))
+    assert np.all(np.abs(ri.singular_factors(robot, q)[:, ELBOW]) <= _root_atol(robot))
     assert -math.pi / 2 < ri.singular_theta3_star(robot) <= math.pi / 2
 
 
-def test_theta3_double_star_roots_zero_the_elbow_factor(robot, rng):
+def test_theta3_double_star_roots_zero_the_shoulder_factor(robot, rng):
     theta2 = rng.uniform(-math.pi, math.pi, 4000)
     roots = ri.singular_theta3_double_star(robot, theta2)
     exists = ri.theta3_double_star_discriminant(robot, theta2) >= 0
     assert np.array_equal(~np.isnan(roots), np.repeat(exists[:, None], 2, axis=1))
     q = np.zeros(roots.shape + (6,))
     q[..., 1], q[..., 2] = theta2[:, None], roots
-    f = ri.singular_factors(robot, q[exists])[..., ELBOW]
+    f = ri.singular_factors(robot, q[exists])[..., SHOULDER]
     assert np.all(np.abs(f) <= _root_atol(robot)), worst(np.abs(f))
 
 
@@ -102,12 +102,12 @@ def test_singular_configurations_have_rank_5_and_nearby_rank_6(robot, rng):
     q = random_q(rng, robot, 200)
     wrist = q.copy()
     wrist[:, 4] = 0.0
-    shoulder = q.copy()
-    shoulder[:, 2] = ri.singular_theta3_star(robot)
     elbow = q.copy()
-    elbow[:, 2] = ri.singular_theta3_double_star(robot, q[:, 1])[:, 0]
-    elbow = elbow[~np.isnan(elbow[:, 2])]
-    for name, joint, qs in (("wrist", 4, wrist), ("shoulder", 2, shoulder), ("elbow", 2, elbow)):
+    elbow[:, 2] = ri.singular_theta3_star(robot)
+    shoulder = q.copy()
+    shoulder[:, 2] = ri.singular_theta3_double_star(robot, q[:, 1])[:, 0]
+    shoulder = shoulder[~np.isnan(shoulder[:, 2])]
+    for name, joint, qs in (("wrist", 4, wrist), ("elbow", 2, elbow), ("shoulder", 2, shoulder)):
         assert np.all(ri.jacobian_rank(robot, qs) == 5), name
         for s in (1, -1):
             moved = qs.copy()
@@ -142,14 +142,14 @@ def test_vanishing_factors_name_the_factor():
 def test_irb1400_reachability():
     reach = ri.locus_reachability(ri.IRB1400)
     assert reach["wrist"]["reachable"]
-    assert not reach["shoulder"]["reachable"]
-    assert reach["elbow"]["reachable"] and reach["elbow"]["root_reachable"].tolist() == [True, False]
+    assert not reach["elbow"]["reachable"]
+    assert reach["shoulder"]["reachable"] and reach["shoulder"]["root_reachable"].tolist() == [True, False]
 
 
-def test_reachability_sees_a_reachable_shoulder():
+def test_reachability_sees_a_reachable_elbow():
     robot = ri.Robot(l1=150, l2=600, l3=720, lambda1=475, lambda4=120, lambda6=85,
                      limits=((-3, 3),) * 6)                    # Θ'3* = atan(120/720) ≈ 9.5°
-    assert ri.locus_reachability(robot)["shoulder"]["reachable"]
+    assert ri.locus_reachability(robot)["elbow"]["reachable"]
 
 
 def test_degenerate_forearm_is_rejected():
@@ -189,7 +189,7 @@ def test_section4_theta3_star():
     assert not any(lo <= t <= hi for t in ri.theta3_star_roots(ri.IRB1400))
 
 
-def test_section4_elbow_example():
+def test_section4_shoulder_example():
     theta2 = math.radians(FIG6_THETA_DEG["theta2"])
     roots = ri.singular_theta3_double_star(ri.IRB1400, theta2)
     _close_to_printed("theta3_dstar_1", math.degrees(roots[0]))
@@ -198,7 +198,7 @@ def test_section4_elbow_example():
     assert lo <= roots[0] <= hi and not lo <= roots[1] <= hi
     q = np.array([0.0, theta2, roots[0], 0.0, math.radians(FIG6_THETA_DEG["theta5"]), 0.0])
     f = ri.singular_factors(ri.IRB1400, q)
-    assert abs(ri.jacobian_det(ri.IRB1400, q)) <= abs(600 * f[WRIST] * f[SHOULDER]) * _root_atol(ri.IRB1400)
+    assert abs(ri.jacobian_det(ri.IRB1400, q)) <= abs(600 * f[WRIST] * f[ELBOW]) * _root_atol(ri.IRB1400)
     J = ri.jacobian(ri.IRB1400, q)
     assert abs(np.linalg.det(J)) <= _det_bound(ri.IRB1400, q, J)
     assert SECTION4["det_theta3_dstar"].value <= _det_bound(ri.IRB1400, q, J)   # the printed 2.2918e-8 is rounding too

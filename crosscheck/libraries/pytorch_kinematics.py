@@ -20,10 +20,12 @@ import torch
 
 import ref_impl as ri
 
-from .units import metres, pose_to_mm, twist_jacobian_to_mm
-from .urdf import END_FRAME, urdf_from_robot
+from ..tolerances import Bounds, float32_origin_bounds, float64_bounds
+from ..units import metres, pose_to_mm, twist_jacobian_to_mm
+from ..urdf import END_FRAME, SerialChain, parse_serial_chain, urdf_from_robot
+from . import Capability, Provider
 
-LIBRARY = "pytorch_kinematics"
+LIBRARY_NAME = "pytorch_kinematics"
 #: What the URDF parser printed, by end link (unknown tags it skips), kept rather than shown.
 parser_notes: dict[str, str] = {}
 VERSION = getattr(pk, "__version__", "0.10.0")
@@ -138,3 +140,47 @@ def jacobian_autodiff(c: Chain, q) -> np.ndarray:
     W = Rt @ dT[..., :3, :3]
     w = 0.5 * torch.stack([W[..., 2, 1] - W[..., 1, 2], W[..., 0, 2] - W[..., 2, 0], W[..., 1, 0] - W[..., 0, 1]], -1)
     return twist_jacobian_to_mm(torch.cat([v, w], dim=-1).transpose(1, 2).detach().numpy())
+
+
+class PytorchKinematics:
+    """The registry's adapter: per chain (the URDF parser's, float32 origins; and the exact float64
+    build) its `jacobian()` and an autodiff Jacobian of its FK."""
+
+    name = LIBRARY_NAME
+    title = "pytorch-kinematics"
+    package = "pytorch-kinematics"
+    capabilities = frozenset({Capability.FK, Capability.JACOBIAN, Capability.AUTODIFF, Capability.URDF})
+
+    def version(self) -> str:
+        return VERSION
+
+    def versions(self) -> dict[str, str]:
+        return {"torch": torch.__version__, "pytorch-kinematics": VERSION}
+
+    def reference_provider(self, robot: ri.Robot) -> Provider:
+        return _providers([chain_exact(robot)], float64_bounds(robot.reach_mm), None)[1]     # exact/autodiff
+
+    def providers(self, robot: ri.Robot) -> list[Provider]:
+        urdf = urdf_from_robot(robot)
+        parsed = parse_serial_chain(urdf, END_FRAME)
+        return _providers([chain_from_urdf(urdf), chain_exact(robot)], float64_bounds(robot.reach_mm),
+                          float32_origin_bounds(parsed.rpy, parsed.xyz, robot.reach_mm))
+
+    def chain_providers(self, urdf_text: str, tip: str, chain: SerialChain) -> list[Provider]:
+        chains = [chain_from_urdf(urdf_text, tip), chain_from_placements(chain.placements, chain.axes, chain.tip, tip)]
+        return _providers(chains, float64_bounds(chain.reach_mm),
+                          float32_origin_bounds(chain.rpy, chain.xyz, chain.reach_mm))
+
+
+def _providers(chains: list[Chain], f64: Bounds, f32: Bounds) -> list[Provider]:
+    """Per chain its `jacobian()` and the autodiff Jacobian; URDF-parsed chains get the float32 bound."""
+    out = []
+    for c in chains:
+        bounds = f32 if c.path == "urdf" else f64
+        fk = lambda q, c=c: forward_kinematics(c, q)
+        out.append(Provider(LIBRARY_NAME, f"{c.path}/jacobian()", fk, lambda q, c=c: jacobian_library(c, q), bounds))
+        out.append(Provider(LIBRARY_NAME, f"{c.path}/autodiff", fk, lambda q, c=c: jacobian_autodiff(c, q), bounds))
+    return out
+
+
+LIBRARY = PytorchKinematics()

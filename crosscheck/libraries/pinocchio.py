@@ -12,10 +12,12 @@ import pinocchio as pin
 
 import ref_impl as ri
 
-from .units import metres, pose_to_mm, twist_jacobian_to_mm
-from .urdf import END_FRAME, urdf_from_robot
+from ..tolerances import Bounds, float64_bounds
+from ..units import metres, pose_to_mm, twist_jacobian_to_mm
+from ..urdf import END_FRAME, SerialChain, urdf_from_robot
+from . import Capability, Provider
 
-LIBRARY = "pinocchio"
+LIBRARY_NAME = "pinocchio"
 VERSION = pin.__version__
 
 
@@ -90,3 +92,35 @@ def jacobian(m: Model, q: np.ndarray) -> np.ndarray:
     for k, qk in enumerate(q):
         out[k] = pin.computeFrameJacobian(m.model, m.data, qk, m.frame_id, pin.LOCAL)
     return twist_jacobian_to_mm(out)
+
+
+class Pinocchio:
+    """The registry's adapter: models built from the DH table and from a URDF."""
+
+    name = "pinocchio"
+    title = "Pinocchio"
+    package = "pin"
+    capabilities = frozenset({Capability.FK, Capability.JACOBIAN, Capability.URDF})
+
+    def version(self) -> str:
+        return VERSION
+
+    def versions(self) -> dict[str, str]:
+        return {"pin": VERSION}
+
+    def reference_provider(self, robot: ri.Robot) -> Provider:
+        return _provider(model_from_dh(robot), float64_bounds(robot.reach_mm))
+
+    def providers(self, robot: ri.Robot) -> list[Provider]:
+        bounds = float64_bounds(robot.reach_mm)
+        return [_provider(m, bounds) for m in models(robot)]
+
+    def chain_providers(self, urdf_text: str, tip: str, chain: SerialChain) -> list[Provider]:
+        return [_provider(model_from_urdf(urdf_text, tip, joints=chain.joint_names), float64_bounds(chain.reach_mm))]
+
+
+def _provider(m: Model, bounds: Bounds) -> Provider:
+    return Provider(LIBRARY_NAME, m.path, lambda q: forward_kinematics(m, q), lambda q: jacobian(m, q), bounds)
+
+
+LIBRARY = Pinocchio()

@@ -1,0 +1,69 @@
+"""Bounds and verdict thresholds of the cross-checks that depend on a library or on a sample set,
+each derived; the bounds of ref_impl's own arithmetic are in `ref_impl.tolerances`.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ref_impl.tolerances import CHAIN_REL, FK_ROT_ATOL
+
+from .units import MM_PER_M
+
+#: Fit of log|det| against log ε for ε ≤ SLOPE_FIT_MAX_EPS.  Across the fit |det| departs from
+#: c·ε^order by a relative δ ≤ 1 %: the curvature of a factor, ≤ 10²·ε (a factor's second
+#: derivative over its first, ≤ reach/√D), is ≤ 1 % at ε = 10⁻⁴, and the rounding of (4.1) is
+#: ≤ δ_factor/(R·ε) ≈ 4·10⁻⁴ at ε = 10⁻¹².  That moves the least-squares slope over 8 decades
+#: by ≤ 2·δ/(ln 10 · 8) ≈ 10⁻³; SLOPE_BAND = 10⁻² keeps a ×10 margin.
+SLOPE_FIT_MAX_EPS = 1e-4
+SLOPE_BAND = 1e-2
+#: A library's determinant is "resolved" where it exceeds its rounding bound this many times
+#: (relative rounding ≤ 1 %); slopes and signs of a library's det are read only there.
+RESOLVED = 100.0
+
+
+@dataclass(frozen=True)
+class Bounds:
+    """What a provider's FK and ⁶J₆ may differ from the exact values by, and why."""
+
+    fk_atol_mm: float
+    fk_rot_atol: float
+    jac_atol: np.ndarray          # (6, 1): mm for the linear rows, 1 for the angular rows
+    note: str
+    float32_origins: bool = False  # the library read this chain's URDF origins as float32
+
+
+def chain_jacobian_atol(reach_mm: float) -> np.ndarray:
+    """(6, 1) entry bounds of a float64 body Jacobian of a chain of that reach: CHAIN_REL·reach for
+    the linear rows [mm], CHAIN_REL for the angular rows (as `ref_impl.tolerances.jacobian_atol`)."""
+    return np.array([[CHAIN_REL * reach_mm]] * 3 + [[CHAIN_REL]] * 3)
+
+
+def float64_bounds(reach_mm: float) -> Bounds:
+    """A float64 chain of six (or n) products: CHAIN_REL times the reach (ref_impl.tolerances)."""
+    return Bounds(CHAIN_REL * reach_mm, FK_ROT_ATOL, chain_jacobian_atol(reach_mm),
+                  "float64 chain bound (CHAIN_REL·reach)")
+
+
+def float32_rounding_of_origins(rpy: np.ndarray, xyz_m: np.ndarray) -> tuple[float, float]:
+    """(Σ|rpy − float32(rpy)| [rad], Σ|xyz − float32(xyz)| [m]) over a chain's URDF origins: what a
+    parser that reads origins as float32 (pytorch-kinematics 0.10) loses."""
+    drpy = np.abs(rpy - rpy.astype(np.float32).astype(np.float64)).sum()
+    dxyz = np.abs(xyz_m - xyz_m.astype(np.float32).astype(np.float64)).sum()
+    return float(drpy), float(dxyz)
+
+
+def float32_origin_bounds(rpy: np.ndarray, xyz_m: np.ndarray, reach_mm: float) -> Bounds:
+    """Bounds for a chain whose URDF origins were read as float32 (pytorch-kinematics 0.10).
+
+    With Σδrpy [rad] and Σδxyz [mm] the exact rounding of the origins of this URDF, every point of
+    the chain moves by ≤ Σδxyz + Σδrpy·reach and every axis turns by ≤ Σδrpy; a linear Jacobian
+    entry ω × r then moves by ≤ |δr| + |δω|·reach.  Added to the float64 bounds.
+    """
+    drpy, dxyz_m = float32_rounding_of_origins(rpy, xyz_m)
+    dxyz = dxyz_m * MM_PER_M
+    move = dxyz + drpy * reach_mm
+    jac = chain_jacobian_atol(reach_mm) + np.array([[move + drpy * reach_mm]] * 3 + [[drpy]] * 3)
+    note = f"float64 bound + float32 origins (Σδrpy = {drpy:.2e} rad, Σδxyz = {dxyz:.2e} mm)"
+    return Bounds(CHAIN_REL * reach_mm + move, FK_ROT_ATOL + drpy, jac, note, float32_origins=True)
