@@ -1,99 +1,190 @@
 """Command line of the verification suite: ``python -m crosscheck`` or the ``crosscheck`` script.
 
-  report      regenerate reports/ (and the README's Section 4 table); prints the Section 4 table
-  crosscheck  compare ref_impl with Pinocchio and pytorch-kinematics; exit 1 naming any disagreement
+  report      regenerate the reports (default ./reports); prints the Section 4 table
+  crosscheck  compare ref_impl with every installed library; exit 1 naming any disagreement
   prove       SymPy proofs of the printed closed forms, and the errata
   ik          Section 5's guarded iteration against plain, DLS and SVD on LIN motions
+
+Exit status: 0 all checks agree; 1 a check of the suite failed (each printed as FAILED …); 2 bad
+usage or a missing extra (one line, `crosscheck: error: …`).  Claims of the paper that do not
+hold are findings in the reports, not failures.  `--help` and `--version` need numpy only.
 """
 from __future__ import annotations
 
 import argparse
+import importlib.metadata
+import importlib.util
+import os
 import sys
+import time
 from pathlib import Path
 
 import ref_impl as ri
 
-from . import report, samples
+from . import arms, libraries
 
-ROOT = Path(__file__).resolve().parent.parent
-DEFAULT_OUT = ROOT / "reports"
 ROBOTS = ri.robots.catalogue()
+DISTRIBUTION = "szkodny-dk-verify"
+#: What each subcommand needs beyond numpy, and the extra that installs it.
+NEEDS = {
+    "report": ("crosscheck", ("pinocchio", "pytorch_kinematics", "sympy", "mpmath", "matplotlib", "example_robot_data")),
+    "crosscheck": ("crosscheck", ("example_robot_data",)),
+    "prove": ("crosscheck", ("sympy",)),
+    "ik": ("crosscheck", ()),
+}
+#: The largest --n (as compare.MAX_N_RANDOM, stated here so that --help needs numpy only).
+MAX_N = 10 ** 6
+DEFAULT_N_RANDOM = 2000
+DEFAULT_SEED = 20261213
 
 
-def _cmd_report(args) -> int:
-    print(report.main_table(), end="")
-    for name, verdict in report.write_reports(args.out):
-        print(f"wrote {args.out.name}/{name}: {verdict}")
-    if args.out == DEFAULT_OUT and (ROOT / "README.md").exists() and report.refresh_readme(ROOT / "README.md"):
-        print("refreshed the Section 4 table in README.md")
-    for f in report.FAILED_CHECKS:
-        print(f"FAILED {f}", file=sys.stderr)
-    return 1 if report.FAILED_CHECKS else 0
+def _version() -> str:
+    try:
+        return importlib.metadata.version(DISTRIBUTION)
+    except importlib.metadata.PackageNotFoundError:       # run from a source tree without installing
+        return "unknown (not installed)"
 
 
-def _cmd_crosscheck(args) -> int:
-    from . import compare, render
-    from . import arms as era
-    libraries = tuple(x for x in args.libraries.split(",") if x)
-    results = [compare.run(ROBOTS[args.robot], n_random=args.n, seed=args.seed, libraries=libraries)]
-    for arm in args.arm:
-        if arm not in era.ARMS:
-            raise SystemExit(f"--arm must be one of {sorted(era.ARMS)}, got {arm!r}")
-        results.append(compare.run_chain(arm, era.urdf_text(arm), era.ARMS[arm], n_random=args.n,
-                                         seed=args.seed, libraries=libraries))
-    print(render.errors_table(results))
-    print(render.near_singular_table(results[:1]))
-    failures = [f for res in results for f in res.failures()]
+def _require(parser: argparse.ArgumentParser, command: str, extra_modules: tuple[str, ...] = ()) -> None:
+    """Exit 2 with one line naming the extra to install when a module the command needs is missing."""
+    extra, modules = NEEDS[command]
+    missing = [m for m in modules + extra_modules if importlib.util.find_spec(m) is None]
+    if missing:
+        parser.exit(2, f"crosscheck: error: `{command}` needs {', '.join(missing)}: "
+                       f"pip install '{DISTRIBUTION}[{extra}]'\n")
+
+
+def _progress(i: int, n: int, name: str) -> None:
+    """One line per step on stderr (a terminal, or CI's log): what is being done."""
+    print(f"[{i}/{n}] {name} …", file=sys.stderr, flush=True)
+
+
+def _report_failures(failures) -> int:
     for f in failures:
         print(f"FAILED {f}", file=sys.stderr)
     return 1 if failures else 0
 
 
+def _cmd_report(args) -> int:
+    from . import report, section4
+    result = section4.build_section4()
+    print(report.main_table(result), end="")
+    start = time.perf_counter()
+    written = report.write_reports(args.out, only=tuple(args.only) or None, progress=_progress)
+    for rep in written:
+        print(f"wrote {args.out}/{rep.name}: {rep.verdict}")
+    if args.update_readme is not None:
+        if report.refresh_readme(args.update_readme, result):
+            print(f"refreshed the Section 4 table in {args.update_readme}")
+    print(f"{len(written)} reports in {time.perf_counter() - start:.0f} s", file=sys.stderr)
+    return _report_failures([f for rep in written for f in rep.failures])
+
+
+def _cmd_crosscheck(args) -> int:
+    from . import compare, render
+    results = [compare.run(ROBOTS[args.robot], n_random=args.n, seed=args.seed, libraries=args.libraries)]
+    for arm in args.arm:
+        results.append(compare.run_chain(arm, arms.urdf_text(arm), arms.ARMS[arm], n_random=args.n,
+                                         seed=args.seed, libraries=args.libraries))
+    print(render.errors_table(results))
+    print(render.near_singular_table(results[:1]))
+    n = sum(res.n_comparisons for res in results)
+    print(f"{n} sample comparisons in {sum(len(res.records) for res in results)} records "
+          f"({', '.join(results[0].libraries)})", file=sys.stderr)
+    return _report_failures([f for res in results for f in res.failures()])
+
+
 def _cmd_prove(args) -> int:
     from . import proofs
-    robot = None if args.robot == "symbolic" else ROBOTS[args.robot]
-    verdicts = proofs.run_all(robot)
-    for v in verdicts:
+    result = proofs.build_proofs(None if args.robot == "symbolic" else ROBOTS[args.robot])
+    for v in result.verdicts:
         print(f"{v.verdict:14s} {v.equation:14s} {v.claim}" + (f"   [residual {v.residual}]" if v.residual not in ("", "0") else ""))
-    err = proofs.errata(verdicts)
-    print(f"{len(verdicts) - len(err)} of {len(verdicts)} claims hold; errata: "
-          f"{sum(v.verdict == proofs.MISPRINT for v in err)} misprints, {sum(v.verdict == proofs.TYPO for v in err)} "
-          f"typographical, {sum(v.verdict == proofs.NOTE for v in err)} incomplete")
-    return 0
+    err = result.errata
+    print(f"{len(result.verdicts) - len(err)} of {len(result.verdicts)} claims hold; errata: "
+          f"{result.count(proofs.MISPRINT)} misprints, {result.count(proofs.TYPO)} typographical, "
+          f"{result.count(proofs.NOTE)} incomplete")
+    return _report_failures(list(result.failures))
 
 
 def _cmd_ik(args) -> int:
     from . import ik_scenarios as sc
     records = sc.run_all(ROBOTS[args.robot])
     print(sc.render_markdown(records), end="")
-    bad = [r for r in records if r.method == "guarded" and not r.success]
-    for r in bad:
-        print(f"FAILED guarded on {r.scenario}: {r.message}", file=sys.stderr)
-    return 1 if bad else 0
+    bad = [f"guarded on {r.scenario}: {r.message}" for r in records if r.method == "guarded" and not r.success]
+    return _report_failures(bad)
 
 
-def main(argv: list[str] | None = None) -> int:
+def _libraries(text: str) -> tuple[str, ...]:
+    """--libraries: comma-separated registry names, at least one (argparse turns ValueError into exit 2)."""
+    try:
+        return libraries.check_names(tuple(x.strip() for x in text.split(",") if x.strip()))
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def _int_in(lo: int, hi: int | None):
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"must be an integer, got {text!r}") from None
+        if value < lo or (hi is not None and value > hi):
+            raise argparse.ArgumentTypeError(f"must be in [{lo}, {hi}], got {value}" if hi is not None
+                                             else f"must be ≥ {lo}, got {value}")
+        return value
+    return parse
+
+
+def _n_default() -> int | None:
+    """$CROSSCHECK_N, checked like --n (None: the library default)."""
+    text = os.environ.get("CROSSCHECK_N", "")
+    return _int_in(1, MAX_N)(text) if text else None
+
+
+def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="crosscheck", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
     sub = parser.add_subparsers(dest="command", required=True)
-    rep = sub.add_parser("report", help="print the Section 4 table and regenerate reports/")
-    rep.add_argument("--out", type=Path, default=DEFAULT_OUT, help="output folder (default: reports/)")
-    cc = sub.add_parser("crosscheck", help="compare ref_impl's Jacobians with Pinocchio and pytorch-kinematics")
+    rep = sub.add_parser("report", help="print the Section 4 table and regenerate the reports")
+    rep.add_argument("--out", type=Path, default=Path("reports"), help="output folder (default: ./reports)")
+    rep.add_argument("--only", action="append", default=[], metavar="NAME",
+                     choices=["paper_reproduction", "proofs", "crosscheck", "accuracy", "singularities", "ik", "robots"],
+                     help="regenerate only this report (repeatable; the index is left as it is): %(choices)s")
+    rep.add_argument("--update-readme", nargs="?", type=Path, const=Path("README.md"), default=None, metavar="PATH",
+                     help="also refresh the Section 4 table in this README (default path: ./README.md)")
+    cc = sub.add_parser("crosscheck", help="compare ref_impl's Jacobians with every installed library")
     cc.add_argument("--robot", choices=sorted(ROBOTS), default="irb1400")
-    cc.add_argument("--n", type=int, default=None,
-                    help=f"random configurations (default {samples.DEFAULT_N_RANDOM}, or $CROSSCHECK_N; up to 10**6)")
-    cc.add_argument("--seed", type=int, default=samples.DEFAULT_SEED)
-    cc.add_argument("--libraries", default="pinocchio,pytorch_kinematics", help="comma-separated")
-    cc.add_argument("--arm", action="append", default=[],
-                    help="also an example-robot-data arm by the general method (repeatable): ur3_limited, ur5, ...")
+    cc.add_argument("--n", type=_int_in(1, MAX_N), default=None,
+                    help=f"random configurations, 1 … {MAX_N} (default {DEFAULT_N_RANDOM}, or $CROSSCHECK_N)")
+    cc.add_argument("--seed", type=_int_in(0, None), default=DEFAULT_SEED, help="seed ≥ 0 (default %(default)s)")
+    cc.add_argument("--libraries", type=_libraries, default=None,
+                    help=f"comma-separated, among: {', '.join(libraries.names())} (default: every installed one)")
+    cc.add_argument("--arm", action="append", default=[], choices=sorted(arms.ARMS),
+                    help="also an example-robot-data arm by the general method (repeatable): %(choices)s")
     pr = sub.add_parser("prove", help="run the SymPy proofs of the closed forms and list the errata")
     pr.add_argument("--robot", choices=["symbolic"] + sorted(ROBOTS), default="symbolic",
                     help="symbolic lengths (default) or a robot's exact values")
     ikp = sub.add_parser("ik", help="Section 5: the guarded IK against the baselines on singular and random LINs")
     ikp.add_argument("--robot", choices=sorted(ROBOTS), default="irb1400")
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
     args = parser.parse_args(argv)
-    if getattr(args, "n", None) is not None and args.n < 1:
-        parser.error(f"--n must be ≥ 1, got {args.n}")
+    if args.command == "crosscheck":
+        if args.n is None:
+            try:
+                args.n = _n_default()
+            except argparse.ArgumentTypeError as exc:
+                parser.error(f"CROSSCHECK_N {exc}")
+        wanted = args.libraries or libraries.available()
+        _require(parser, args.command, tuple(libraries.REQUIRES[n] for n in wanted))
+        if not wanted:
+            parser.error("no library is installed: pip install 'szkodny-dk-verify[crosscheck]'")
+    else:
+        _require(parser, args.command)
     return {"report": _cmd_report, "crosscheck": _cmd_crosscheck, "prove": _cmd_prove, "ik": _cmd_ik}[args.command](args)
 
 

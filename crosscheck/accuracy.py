@@ -19,16 +19,11 @@ import ref_impl as ri
 
 from . import libraries as lib
 from .samples import EPS_GRID, uniform_within_limits
+from .tolerances import U, conditioning_bound
 
-U = 2.0 ** -53
 DIGITS = 50
 FACTORS = ("wrist", "elbow", "shoulder")
 DEFAULT_SEED = 5
-
-
-def conditioning_bound(eps: np.ndarray) -> np.ndarray:
-    """16·u·(1 + π/ε): the relative accuracy float64 inputs allow at distance ε (|θ| ≤ π)."""
-    return 16 * U * (1 + np.pi / np.asarray(eps))
 
 
 def reference(robot: ri.Robot, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -114,3 +109,37 @@ def render_markdown(rows: list[AccuracyRow]) -> str:
         lines.append(f"| {r.factor} | {r.eps:.0e} | {bound:.3g} | " + " | ".join(f"{r.ways[w]:.3g}" for w in ways)
                      + f" | {r.distance_u:.3g} |")
     return "\n".join(lines) + "\n"
+
+
+#: The way whose accuracy the suite asserts: ref_impl's own det.
+REFERENCE_WAY = "(4.1) distance form (ref_impl.jacobian_det)"
+
+
+@dataclass(frozen=True)
+class AccuracyResult:
+    """The accuracy table; `failures` names every (factor, ε) where ref_impl's det exceeds the
+    conditioning bound 16u(1 + π/ε)."""
+
+    robot: str
+    rows: tuple[AccuracyRow, ...]
+
+    def __post_init__(self) -> None:
+        if not self.rows:
+            raise ValueError("no accuracy was measured")
+
+    def ratio_to_bound(self, row: AccuracyRow) -> float:
+        return row.ways[REFERENCE_WAY] / (float(conditioning_bound(row.eps)) / U)
+
+    @property
+    def failures(self) -> tuple[str, ...]:
+        return tuple(f"accuracy {self.robot}: ref_impl's det at {r.factor} ε = {r.eps:.0e} is "
+                     f"{r.ways[REFERENCE_WAY]:.3g}u, outside 16u(1+π/ε)" for r in self.rows if self.ratio_to_bound(r) > 1)
+
+    def worst(self, factors: tuple[str, ...], way: str = REFERENCE_WAY) -> float:
+        """The largest error [u] of `way` over the rows of these factors."""
+        return max(r.ways[way] for r in self.rows if r.factor in factors)
+
+
+def build_accuracy(robot: ri.Robot = ri.IRB1400, **kwargs) -> AccuracyResult:
+    """`measure` as a typed result."""
+    return AccuracyResult(robot.name, tuple(measure(robot, **kwargs)))

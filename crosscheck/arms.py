@@ -8,8 +8,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from example_robot_data.robots_loader import ROBOTS
-
 #: Serial arms checked by the general method, with the link whose frame is compared.
 ARMS = {
     "ur3_limited": "tool0",
@@ -22,7 +20,8 @@ ARMS = {
 
 
 def urdf_text(name: str) -> str:
-    """The URDF shipped for `name` (a key of ROBOTS)."""
+    """The URDF shipped by example-robot-data for `name` (a key of its ROBOTS)."""
+    from example_robot_data.robots_loader import ROBOTS      # imported here: the CLI lists ARMS without it
     if name not in ROBOTS:
         raise ValueError(f"{name!r} is not an example-robot-data robot")
     return Path(ROBOTS[name]().df_path).read_text(encoding="utf-8")

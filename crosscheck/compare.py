@@ -5,7 +5,7 @@ library, model path and sample set) that tests assert and the report renders.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
@@ -39,10 +39,69 @@ def _p99(x: np.ndarray) -> float:
     return float(np.percentile(x, 99)) if x.size else math.nan
 
 
+#: Largest sample set one run takes: the CLI's documented maximum (10⁶ configurations ≈ 0.3 GB of
+#: Jacobians per provider in float64).
+MAX_N_RANDOM = 10 ** 6
+
+
+@dataclass(frozen=True)
+class NearStats:
+    """Slope, sign, rank and σ_min measurements of one provider on one near-singular set.
+
+    Slopes are least-squares fits of log|det| on log ε over ε ≤ SLOPE_FIT_MAX_EPS per base and
+    side; `n_slopes_lib` of them could be read from the library's det (where it is resolved).
+    The per-ε lists (medians over bases and sides) feed the report's figure.
+    """
+
+    order: int
+    within_limits: float
+    slope41_min: float
+    slope41_max: float
+    slope41_ok: bool
+    n_slopes_lib: int
+    slope_lib_min: float
+    slope_lib_max: float
+    slope_lib_ok: bool
+    sign41_ok: bool
+    sign_lib_ok: bool
+    rank_at_zero: tuple[int, ...]
+    sigma_min_at_zero: float
+    sigma_min_at_zero_bound: float
+    sigma_min_at_zero_ok: bool
+    rank_full_checked: int
+    rank_full_ok: bool
+    eps: tuple[float, ...]
+    sigma_min: tuple[float, ...]
+    abs_det41: tuple[float, ...]
+    abs_det_lu: tuple[float, ...]
+    lin_err_max: tuple[float, ...]
+
+    def checks(self) -> tuple[tuple[str, bool], ...]:
+        """(name, passed) of every near-singular check."""
+        return (("slope41", self.slope41_ok), ("slope_lib", self.slope_lib_ok), ("sign41", self.sign41_ok),
+                ("sign_lib", self.sign_lib_ok), ("sigma_min_at_zero", self.sigma_min_at_zero_ok),
+                ("rank_full", self.rank_full_ok))
+
+
+@dataclass(frozen=True)
+class Failure:
+    """A failed comparison: where (robot/library/path/sample set) and which checks."""
+
+    where: str
+    checks: tuple[str, ...]
+
+    def __str__(self) -> str:
+        return f"{self.where}: {', '.join(self.checks)}"
+
+
 @dataclass
 class Record:
     """Agreement of one provider with ref_impl on one sample set (random or near-singular).
-    For chains outside the paper's family `has_det` is False and the determinant fields are NaN."""
+
+    Which quantities were compared is explicit: FK always; the Jacobian entries only where the FK
+    agreed and the provider has a Jacobian; the determinant only for the paper's family; the
+    near-singular statistics only on a near-singular set.  A record with n = 0 cannot be built.
+    """
 
     robot: str
     library: str
@@ -62,9 +121,14 @@ class Record:
     lin_atol_mm: float = math.nan
     ang_atol: float = math.nan
     tolerance_note: str = ""
-    near: dict = field(default_factory=dict)   # near-singular measurements (empty for random)
+    near: NearStats | None = None              # near-singular measurements (None for random)
     has_det: bool = True                       # False for chains without a closed-form determinant
     float32_origins: bool = False              # the library read the URDF origins as float32
+    jacobian_compared: bool = False
+
+    def __post_init__(self) -> None:
+        if self.n < 1:
+            raise ValueError(f"a comparison record needs at least one sample, got n = {self.n}")
 
     @property
     def jac_ok(self) -> bool:
@@ -76,16 +140,26 @@ class Record:
 
     @property
     def near_ok(self) -> bool:
-        return all(v for k, v in self.near.items() if k.endswith("_ok"))
+        return self.near is None or all(ok for _, ok in self.near.checks())
+
+    def checks(self) -> tuple[tuple[str, bool], ...]:
+        """(name, passed) of every check this record made."""
+        out = [("fk", self.fk_ok)]
+        if self.fk_ok and self.jacobian_compared:
+            out.append(("jacobian", self.jac_ok))
+            if self.has_det:
+                out.append(("det", self.det_ok))
+            if self.near is not None:
+                out += self.near.checks()
+        return tuple(out)
 
     @property
     def ok(self) -> bool:
-        return self.fk_ok and self.jac_ok and self.det_ok and self.near_ok
+        return all(ok for _, ok in self.checks())
 
     def failures(self) -> list[str]:
         """Names of the failed checks, for messages and the CLI's exit status."""
-        names = [n for n, ok in (("fk", self.fk_ok), ("jacobian", self.jac_ok), ("det", self.det_ok)) if not ok]
-        return names + [k for k, v in self.near.items() if k.endswith("_ok") and not v]
+        return [name for name, ok in self.checks() if not ok]
 
 
 def _slopes(eps: np.ndarray, det: np.ndarray, base: np.ndarray, keep: np.ndarray) -> np.ndarray:
@@ -112,7 +186,7 @@ def _sign_ok(s: smp.SampleSet, det: np.ndarray, keep: np.ndarray) -> bool:
 
 
 def _near_singular(robot: ri.Robot, s: smp.SampleSet, J: np.ndarray, jac_atol: np.ndarray, det41: np.ndarray,
-                   det41_atol: np.ndarray, det_lu: np.ndarray, lu_atol: np.ndarray) -> dict:
+                   det41_atol: np.ndarray, det_lu: np.ndarray, lu_atol: np.ndarray, lin: np.ndarray) -> NearStats:
     """Slope, sign, rank and σ_min measurements on a near-singular set."""
     near = np.abs(s.eps) <= SLOPE_FIT_MAX_EPS                         # only the approached factors change
     fit = (s.eps != 0) & near
@@ -130,36 +204,37 @@ def _near_singular(robot: ri.Robot, s: smp.SampleSet, J: np.ndarray, jac_atol: n
     det_d_low = (np.abs(det41) - det41_atol) / robot.reach_mm ** 3
     must_be_full = det_d_low / sv[:, 0] ** 5 > 2 * RANK_RTOL * sv[:, 0]
     zero = s.eps == 0
-    eps_levels = np.unique(np.abs(s.eps[~zero]))
-    sigma_min = [float(np.median(sv[np.abs(s.eps) == e, -1])) for e in eps_levels]
+    levels = [np.abs(s.eps) == e for e in np.unique(np.abs(s.eps[~zero]))]
     order = s.order
-    return {
-        "order": order,
-        "within_limits": float(s.within_limits.mean()),
-        "slope41_min": float(slope41.min()), "slope41_max": float(slope41.max()),
-        "slope41_ok": bool(np.all(np.abs(slope41 - order) <= SLOPE_BAND)),
-        "slope_lib_min": float(slope_lib.min()) if slope_lib.size else math.nan,
-        "slope_lib_max": float(slope_lib.max()) if slope_lib.size else math.nan,
-        "slope_lib_ok": bool(np.all(np.abs(slope_lib - order) <= SLOPE_BAND)),
-        "sign41_ok": _sign_ok(s, det41, near & (np.abs(det41) > det41_atol)),
-        "sign_lib_ok": _sign_ok(s, det_lu, near & resolved),
-        "rank_at_zero": sorted({int(r) for r in rank[zero]}),
-        "sigma_min_at_zero": float(sv[zero, -1].max()),
-        "sigma_min_at_zero_bound": sigma_zero_bound,
-        "sigma_min_at_zero_ok": bool(np.all(sv[zero, -1] <= sigma_zero_bound)),
-        "rank_full_checked": int(must_be_full.sum()),
-        "rank_full_ok": bool(np.all(rank[must_be_full] == 6)),
-        "eps": [float(e) for e in eps_levels],
-        "sigma_min": sigma_min,
-        "abs_det41": [float(np.median(np.abs(det41[np.abs(s.eps) == e]))) for e in eps_levels],
-        "abs_det_lu": [float(np.median(np.abs(det_lu[np.abs(s.eps) == e]))) for e in eps_levels],
-    }
+    return NearStats(
+        order=order,
+        within_limits=float(s.within_limits.mean()),
+        slope41_min=float(slope41.min()), slope41_max=float(slope41.max()),
+        slope41_ok=bool(np.all(np.abs(slope41 - order) <= SLOPE_BAND)),
+        n_slopes_lib=int(slope_lib.size),
+        slope_lib_min=float(slope_lib.min()) if slope_lib.size else math.nan,
+        slope_lib_max=float(slope_lib.max()) if slope_lib.size else math.nan,
+        slope_lib_ok=bool(np.all(np.abs(slope_lib - order) <= SLOPE_BAND)),
+        sign41_ok=_sign_ok(s, det41, near & (np.abs(det41) > det41_atol)),
+        sign_lib_ok=_sign_ok(s, det_lu, near & resolved),
+        rank_at_zero=tuple(sorted({int(r) for r in rank[zero]})),
+        sigma_min_at_zero=float(sv[zero, -1].max()),
+        sigma_min_at_zero_bound=sigma_zero_bound,
+        sigma_min_at_zero_ok=bool(np.all(sv[zero, -1] <= sigma_zero_bound)),
+        rank_full_checked=int(must_be_full.sum()),
+        rank_full_ok=bool(np.all(rank[must_be_full] == 6)),
+        eps=tuple(float(e) for e in np.unique(np.abs(s.eps[~zero]))),
+        sigma_min=tuple(float(np.median(sv[k, -1])) for k in levels),
+        abs_det41=tuple(float(np.median(np.abs(det41[k]))) for k in levels),
+        abs_det_lu=tuple(float(np.median(np.abs(det_lu[k]))) for k in levels),
+        lin_err_max=tuple(float(lin[k].max()) for k in levels),
+    )
 
 
 def _fk_and_entries(name: str, p: Provider, s: smp.SampleSet, T_ref: np.ndarray,
                     J_exact: np.ndarray) -> tuple[Record, np.ndarray | None, np.ndarray | None]:
-    """FK first (a wrong model stops here), then the Jacobian entries; returns the record, the
-    library's J and the per-sample largest linear-row error."""
+    """FK first (a wrong model stops here), then the Jacobian entries where the provider has a
+    Jacobian; returns the record, the library's J and the per-sample largest linear-row error."""
     T = p.fk(s.q)
     pos = float(np.abs(T[:, :3, 3] - T_ref[:, :3, 3]).max())
     rot = float(np.abs(T[:, :3, :3] - T_ref[:, :3, :3]).max())
@@ -167,11 +242,12 @@ def _fk_and_entries(name: str, p: Provider, s: smp.SampleSet, T_ref: np.ndarray,
                  pos <= p.fk_atol_mm and rot <= p.fk_rot_atol,
                  lin_atol_mm=float(p.jac_atol[0, 0]), ang_atol=float(p.jac_atol[3, 0]),
                  tolerance_note=p.tolerance_note, float32_origins=p.bounds.float32_origins)
-    if not rec.fk_ok:
+    if not rec.fk_ok or p.jacobian is None:
         return rec, None, None
     J = p.jacobian(s.q)
     err = np.abs(J - J_exact)
     lin, ang = err[:, :3].max(axis=(1, 2)), err[:, 3:].max(axis=(1, 2))
+    rec.jacobian_compared = True
     rec.lin_max_mm, rec.lin_p99_mm = float(lin.max()), _p99(lin)
     rec.ang_max, rec.ang_p99 = float(ang.max()), _p99(ang)
     rec.rel_fro_max = float((np.linalg.norm(J - J_exact, axis=(1, 2)) / np.linalg.norm(J_exact, axis=(1, 2))).max())
@@ -197,8 +273,7 @@ def compare(robot: ri.Robot, p: Provider, s: smp.SampleSet,
     rec.det_lu_ratio_max = float((np.abs(det_lu - det41) / lu_atol).max())
     rec.det_sv_ratio_max = float((np.abs(np.prod(sv, axis=-1) - np.abs(det41)) / sv_atol).max())
     if s.factors:
-        rec.near = _near_singular(robot, s, J, p.jac_atol, det41, det41_atol, det_lu, lu_atol)
-        rec.near["lin_err_max"] = [float(lin[np.abs(s.eps) == e].max()) for e in rec.near["eps"]]
+        rec.near = _near_singular(robot, s, J, p.jac_atol, det41, det41_atol, det_lu, lu_atol, lin)
     return rec
 
 
@@ -211,30 +286,66 @@ def compare_chain(name: str, chain: SerialChain, p: Provider, s: smp.SampleSet,
     return rec
 
 
-@dataclass
+@dataclass(frozen=True)
 class CrosscheckResult:
+    """Every record of one robot (or chain) against every selected library; never empty."""
+
     robot: str
     seed: int
     n_random: int
-    records: list[Record]
+    records: tuple[Record, ...]
+
+    def __post_init__(self) -> None:
+        if not self.records:
+            raise ValueError(f"{self.robot}: no comparison was made (no library provided a model): "
+                             "a cross-check against nothing is no check")
 
     @property
     def ok(self) -> bool:
         return all(r.ok for r in self.records)
 
-    def failures(self) -> list[str]:
-        return [f"{r.robot}/{r.library}/{r.path}/{r.sample_set}: {', '.join(r.failures())}"
+    @property
+    def n_comparisons(self) -> int:
+        """Samples compared, summed over records (each record compares every sample once per check)."""
+        return sum(r.n for r in self.records)
+
+    @property
+    def libraries(self) -> tuple[str, ...]:
+        return tuple(dict.fromkeys(r.library for r in self.records))
+
+    def failures(self) -> list[Failure]:
+        return [Failure(f"{r.robot}/{r.library}/{r.path}/{r.sample_set}", tuple(r.failures()))
                 for r in self.records if not r.ok]
+
+
+def _check_sizes(n_random: int | None, seed: int, n_base: int | None = None) -> int:
+    """Validate the sizes and seed of a run; returns n_random (default from the environment)."""
+    n_random = smp.n_random_default() if n_random is None else n_random
+    for name, value, lo, hi in (("n_random", n_random, 1, MAX_N_RANDOM), ("seed", seed, 0, None),
+                                ("n_base", n_base, 1, None)):
+        if name == "n_base" and value is None:
+            continue
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+            raise TypeError(f"{name} must be an int, got {type(value).__name__} {value!r}")
+        if value < lo or (hi is not None and value > hi):
+            allowed = f"in [{lo}, {hi}]" if hi is not None else f"≥ {lo}"
+            raise ValueError(f"{name} must be {allowed}, got {value}")
+    return int(n_random)
 
 
 def run(robot: ri.Robot = ri.IRB1400, n_random: int | None = None, seed: int = smp.DEFAULT_SEED,
         libraries: Sequence[str] | None = None, n_base: int = smp.DEFAULT_N_BASE) -> CrosscheckResult:
-    """Every provider on the random set and on every near-singular set of `robot`."""
-    n_random = smp.n_random_default() if n_random is None else n_random
+    """Every provider on the random set and on every near-singular set of `robot`.
+    libraries: registry names (default every installed library); n_random in [1, MAX_N_RANDOM]."""
+    if not isinstance(robot, ri.Robot):
+        raise TypeError(f"compare.run takes a Robot of the paper's family, got {type(robot).__name__}; "
+                        "use run_chain for any other URDF chain")
+    n_random = _check_sizes(n_random, seed, n_base)
+    provs = providers(robot, libraries)
     rng = np.random.default_rng(seed)
     sets = [smp.random_set(robot, n_random, rng)] + smp.near_singular_sets(robot, rng, n_base=n_base)
     refs = [(ri.forward_kinematics(robot, s.q), ri.jacobian(robot, s.q)) for s in sets]   # once per set
-    records = [compare(robot, p, s, ref) for p in providers(robot, libraries) for s, ref in zip(sets, refs)]
+    records = tuple(compare(robot, p, s, ref) for p in provs for s, ref in zip(sets, refs))
     return CrosscheckResult(robot.name, seed, n_random, records)
 
 
@@ -242,11 +353,12 @@ def run_chain(name: str, urdf_text: str, tip: str, n_random: int | None = None, 
               libraries: Sequence[str] | None = None) -> CrosscheckResult:
     """The general method on any serial URDF arm (axes other than z) against every library, on
     configurations uniform within its URDF limits (clipped to ±π for continuous joints)."""
-    n_random = smp.n_random_default() if n_random is None else n_random
+    n_random = _check_sizes(n_random, seed)
     chain = parse_serial_chain(urdf_text, tip)
+    provs = chain_providers(urdf_text, tip, chain, libraries)
     rng = np.random.default_rng(seed)
     lo, hi = np.maximum(chain.lower, -np.pi), np.minimum(chain.upper, np.pi)
     s = smp.SampleSet("random", rng.uniform(lo, hi, size=(n_random, len(lo))))
     ref = (chain.forward_kinematics(s.q), chain.jacobian(s.q))
-    records = [compare_chain(name, chain, p, s, ref) for p in chain_providers(urdf_text, tip, chain, libraries)]
+    records = tuple(compare_chain(name, chain, p, s, ref) for p in provs)
     return CrosscheckResult(name, seed, n_random, records)

@@ -47,13 +47,13 @@ def near_singular_plot(result, path: Path) -> str:
     fig, axes = plt.subplots(3, len(sets), figsize=(3.2 * len(sets), 9), squeeze=False)
     for k, name in enumerate(sets):
         recs = [r for r in result.records if r.sample_set == name]
-        eps = np.array(recs[0].near["eps"])
+        eps = np.array(recs[0].near.eps)
         ax, ax2, ax3 = axes[0, k], axes[1, k], axes[2, k]
-        ax.loglog(eps, recs[0].near["abs_det41"], "k-", lw=2, label="(4.1)")
+        ax.loglog(eps, recs[0].near.abs_det41, "k-", lw=2, label="(4.1)")
         for r in recs:
-            ax.loglog(eps, np.maximum(r.near["abs_det_lu"], 1e-30), marker=".", lw=0.8, label=f"{r.library[:5]} {r.path}")
-            ax2.loglog(eps, np.maximum(r.near["sigma_min"], 1e-30), marker=".", lw=0.8)
-            ax3.loglog(eps, np.maximum(r.near["lin_err_max"], 1e-18), marker=".", lw=0.8)
+            ax.loglog(eps, np.maximum(r.near.abs_det_lu, 1e-30), marker=".", lw=0.8, label=f"{r.library[:5]} {r.path}")
+            ax2.loglog(eps, np.maximum(r.near.sigma_min, 1e-30), marker=".", lw=0.8)
+            ax3.loglog(eps, np.maximum(r.near.lin_err_max, 1e-18), marker=".", lw=0.8)
         ax.set_title(name, fontsize=9)
         ax3.set_xlabel("ε [rad]")
         if k == 0:

@@ -12,6 +12,8 @@ is 0 (the generators form a Gröbner basis, so the remainder is a normal form).
 """
 from __future__ import annotations
 
+import dataclasses
+import enum
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Iterable
@@ -23,10 +25,16 @@ import ref_impl as ri
 
 from . import printed
 
-HOLDS = "holds"
-MISPRINT = "misprint"          # the printed formula is wrong; the correct one is given
-TYPO = "typographical"         # an index or label is wrong; the formula itself is fine
-NOTE = "incomplete"            # true but not the whole story (a missing root, a condition)
+class Kind(enum.StrEnum):
+    """What a proof found about a printed claim."""
+
+    HOLDS = "holds"
+    MISPRINT = "misprint"          # the printed formula is wrong; the correct one is given
+    TYPO = "typographical"         # an index or label is wrong; the formula itself is fine
+    NOTE = "incomplete"            # true but not the whole story (a missing root, a condition)
+
+
+HOLDS, MISPRINT, TYPO, NOTE = Kind.HOLDS, Kind.MISPRINT, Kind.TYPO, Kind.NOTE
 
 l1, l2, l3, lam1, lam4, lam6, lam7 = sp.symbols("l1 l2 l3 lam1 lam4 lam6 lam7", real=True)
 LENGTHS = (l1, l2, l3, lam1, lam4, lam6, lam7)
@@ -45,9 +53,11 @@ class Verdict:
 
     claim: str
     equation: str
-    verdict: str
+    verdict: Kind
     residual: str
     note: str = ""
+    internal: bool = False          # a consistency check between our own derivations, not a printed claim
+    entry: tuple[int, int] | None = None   # (row, column), 1-based, for the 36 entries of (3.15)
 
     @property
     def holds(self) -> bool:
@@ -179,8 +189,9 @@ def prove_chains(table, links) -> tuple[list[Verdict], dict[int, sp.Matrix]]:
 def prove_jacobian(table, chains) -> tuple[list[Verdict], sp.Matrix, sp.Matrix]:
     J_gen = jacobian_general_method(chains)
     J_tw = jacobian_body_twist(chains[0])
-    out = [_verdict("general method (3.12)–(3.14) = body twist of T6 (all 36 entries)", "(3.12)–(3.14)",
-                    sum(abs(reduce_trig(J_gen[r, k] - J_tw[r, k])) for r in range(6) for k in range(6)))]
+    agree = _verdict("general method (3.12)–(3.14) = body twist of T6 (all 36 entries)", "(3.12)–(3.14)",
+                     sum(abs(reduce_trig(J_gen[r, k] - J_tw[r, k])) for r in range(6) for k in range(6)))
+    out = [dataclasses.replace(agree, internal=True)]
     for r in range(6):
         for k in range(6):
             p = reduce_trig(parse(printed.JACOBIAN[r][k], table))
@@ -190,7 +201,7 @@ def prove_jacobian(table, chains) -> tuple[list[Verdict], sp.Matrix, sp.Matrix]:
             both = res_gen == 0 and res_tw == 0
             out.append(Verdict(f"J[{r + 1},{k + 1}] = ∂{ROWS[r]}/∂θ'{k + 1}", "(3.15)", HOLDS if both else MISPRINT,
                                sp.sstr(res_gen) if res_gen != 0 else sp.sstr(res_tw),
-                               ("reading: " + reading) if reading else ""))
+                               ("reading: " + reading) if reading else "", entry=(r + 1, k + 1)))
     return out, J_gen, J_tw
 
 
@@ -335,3 +346,34 @@ def run_all(robot: ri.Robot | None = None) -> list[Verdict]:
 def errata(verdicts: Iterable[Verdict]) -> list[Verdict]:
     """The verdicts that are not plain 'holds'."""
     return [v for v in verdicts if not v.holds]
+
+
+@dataclass(frozen=True)
+class ProofsResult:
+    """Every verdict of `run_all`.  A printed claim that is refuted is an erratum of the paper (a
+    finding), not a failure of the suite; `failures` lists our own derivations disagreeing."""
+
+    robot: str
+    verdicts: tuple[Verdict, ...]
+
+    def __post_init__(self) -> None:
+        if not self.verdicts:
+            raise ValueError("no claim was proved or refuted")
+
+    @property
+    def errata(self) -> tuple[Verdict, ...]:
+        return tuple(errata(self.verdicts))
+
+    @property
+    def failures(self) -> tuple[str, ...]:
+        """Our own derivations disagreeing with each other (then no verdict on the paper stands)."""
+        return tuple(f"proofs {v.equation}: {v.claim} (residual {v.residual})" for v in self.verdicts
+                     if v.internal and not v.holds)
+
+    def count(self, kind: Kind) -> int:
+        return sum(v.verdict == kind for v in self.verdicts)
+
+
+def build_proofs(robot: ri.Robot | None = None) -> ProofsResult:
+    """`run_all` as a typed result (symbolic lengths when robot is None)."""
+    return ProofsResult("symbolic" if robot is None else robot.name, tuple(run_all(robot)))

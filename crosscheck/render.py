@@ -33,11 +33,11 @@ def errors_table(results: list[CrosscheckResult], sample_set: str = "random") ->
 
 def _near_row(r: Record) -> str:
     n = r.near
-    return (f"| {r.robot} | {r.sample_set} | {r.library} {r.path} | {n['order']} | {_g(n['within_limits'])} | "
-            f"{_g(n['slope41_min'], 5)} … {_g(n['slope41_max'], 5)} | "
-            f"{_g(n['slope_lib_min'], 5)} … {_g(n['slope_lib_max'], 5)} | "
-            f"{'yes' if n['sign41_ok'] and n['sign_lib_ok'] else 'NO'} | {n['rank_at_zero']} | "
-            f"{_g(n['sigma_min_at_zero'])} / {_g(n['sigma_min_at_zero_bound'])} | {n['rank_full_checked']} | "
+    return (f"| {r.robot} | {r.sample_set} | {r.library} {r.path} | {n.order} | {_g(n.within_limits)} | "
+            f"{_g(n.slope41_min, 5)} … {_g(n.slope41_max, 5)} | "
+            f"{_g(n.slope_lib_min, 5)} … {_g(n.slope_lib_max, 5)} | "
+            f"{'yes' if n.sign41_ok and n.sign_lib_ok else 'NO'} | {list(n.rank_at_zero)} | "
+            f"{_g(n.sigma_min_at_zero)} / {_g(n.sigma_min_at_zero_bound)} | {n.rank_full_checked} | "
             f"{_g(r.lin_max_mm)} | {_verdict(r.ok, r.failures())} |")
 
 

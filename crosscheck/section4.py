@@ -23,17 +23,22 @@ HOLDS, FAILS = "holds", "does not hold"
 class Claim:
     """One printed claim, its computed counterpart and the verdict."""
 
-    key: str
+    key: str                    # the printed number's key in crosscheck.paper.SECTION4
+    id: str                     # unique among the claims: key, or key@variant where one print is checked twice
     where: str
     printed: str
     computed: str
-    verdict: str
+    holds: bool
     note: str = ""
     value: float = math.nan     # the computed number itself, for tests and plots
 
     @property
     def ok(self) -> bool:
-        return self.verdict == HOLDS
+        return self.holds
+
+    @property
+    def verdict(self) -> str:
+        return HOLDS if self.holds else FAILS
 
 
 def _fmt(x: float, unit: str = "") -> str:
@@ -43,7 +48,7 @@ def _fmt(x: float, unit: str = "") -> str:
 def _at_printed_precision(key: str, computed: float, note: str = "") -> Claim:
     p: Printed = SECTION4[key]
     ok = abs(computed - p.value) <= p.half_unit
-    return Claim(key, p.where, f"{p.text} {p.unit}".strip(), _fmt(computed, p.unit), HOLDS if ok else FAILS,
+    return Claim(key, key, p.where, f"{p.text} {p.unit}".strip(), _fmt(computed, p.unit), ok,
                  note or f"agrees to ±{p.half_unit:.1g} (half a unit of the last printed digit)"
                  if ok else f"differs by {computed - p.value:.3g}, more than the print's ±{p.half_unit:.1g}", computed)
 
@@ -51,13 +56,13 @@ def _at_printed_precision(key: str, computed: float, note: str = "") -> Claim:
 def _exact(key: str, computed: int, note: str = "") -> Claim:
     p: Printed = SECTION4[key]
     ok = computed == int(p.text)
-    return Claim(key, p.where, p.text, str(computed), HOLDS if ok else FAILS, note, computed)
+    return Claim(key, key, p.where, p.text, str(computed), ok, note, computed)
 
 
-def _as_bound(key: str, computed: float, note: str) -> Claim:
+def _as_bound(key: str, computed: float, note: str, variant: str = "") -> Claim:
     p: Printed = SECTION4[key]
     ok = computed <= p.value + p.half_unit
-    return Claim(key, p.where, f"≤ {p.text} {p.unit}", _fmt(computed, p.unit), HOLDS if ok else FAILS, note, computed)
+    return Claim(key, f"{key}@{variant}" if variant else key, p.where, f"≤ {p.text} {p.unit}", _fmt(computed, p.unit), ok, note, computed)
 
 
 def fig6_configuration(robot: ri.Robot, root: int) -> np.ndarray:
@@ -127,8 +132,8 @@ def section4_claims(robot: ri.Robot = ri.IRB1400) -> list[Claim]:
     lu_bound = float(det_rounding_bound(J6, jacobian_atol(robot)))
     p = SECTION4["det_theta3_dstar"]
     zero_ok = abs(det_dstar) <= zero_bound and abs(det_lu) <= lu_bound and p.value <= lu_bound
-    claims.append(Claim("det_theta3_dstar", p.where, f"{p.text} {p.unit}",
-                        f"{_fmt(det_dstar)} (4.1); {_fmt(det_lu)} (LU)", HOLDS if zero_ok else FAILS,
+    claims.append(Claim("det_theta3_dstar", "det_theta3_dstar", p.where, f"{p.text} {p.unit}",
+                        f"{_fmt(det_dstar)} (4.1); {_fmt(det_lu)} (LU)", zero_ok,
                         f"all zero to float64 rounding: |(4.1)| ≤ {zero_bound:.2g}, |LU det| and the printed value "
                         f"≤ {lu_bound:.2g} (first-order bound from the entries' and LU's rounding)", det_dstar))
     claims.append(_exact("rank_theta3_dstar", int(ri.jacobian_rank(robot, q6[0]))))
@@ -138,20 +143,56 @@ def section4_claims(robot: ri.Robot = ri.IRB1400) -> list[Claim]:
     moved3 = max(gripper_displacement(gripper, q6[0], 3, s * delta) for s in (1, -1))
     worst3 = gripper_displacement(gripper, worst_theta3_configuration(gripper), 3, delta)
     claims.append(_as_bound("gripper_bound_theta3", moved3,
-                            "FK displacement of O7 at the Fig. 6 configuration"))
+                            "FK displacement of O7 at the Fig. 6 configuration", "fig6"))
     claims.append(_as_bound("gripper_bound_theta3", worst3,
                             "worst case over all configurations, where z6 points away from joint 3's axis "
                             "(θ'4 = 0, θ'5 = atan2(l3, λ4)): Δ(√(l3² + λ4²) + λ6 + λ7). The printed 14.7·10⁻³ "
                             f"matches Δ(λ4 + λ6 + λ7) = {_fmt(delta * (robot.lambda4 + robot.lambda6 + GRIPPER_LAMBDA7_MM))} mm, "
-                            "which omits l3"))
-    claims.append(_as_bound("gripper_bound_sum", moved5 + moved3, "sum of the two FK displacements at Figs. 4 and 6"))
-    claims.append(_as_bound("gripper_bound_sum", moved5 + worst3, "sum of the worst cases over all configurations"))
+                            "which omits l3", "worst"))
+    claims.append(_as_bound("gripper_bound_sum", moved5 + moved3, "sum of the two FK displacements at Figs. 4 and 6",
+                            "figs"))
+    claims.append(_as_bound("gripper_bound_sum", moved5 + worst3, "sum of the worst cases over all configurations",
+                            "worst"))
     claims.append(_as_bound("typical_accuracy", moved5 + worst3,
                             "even the worst-case sum stays far below a typical accuracy: the paper's conclusion holds"))
     return claims
 
 
-def render_markdown(claims: list[Claim]) -> str:
+@dataclass(frozen=True)
+class Section4Result:
+    """Every Section 4 claim recomputed.  A printed claim that does not hold is a finding about the
+    paper, not a failure of the suite, so `failures` lists only claims that could not be decided."""
+
+    robot: str
+    claims: tuple[Claim, ...]
+
+    def __post_init__(self) -> None:
+        ids = [c.id for c in self.claims]
+        if len(set(ids)) != len(ids):
+            raise ValueError(f"claim ids must be unique, got {ids}")
+        if not self.claims:
+            raise ValueError("no Section 4 claim was computed")
+
+    @property
+    def findings(self) -> tuple[Claim, ...]:
+        """The printed claims that do not hold."""
+        return tuple(c for c in self.claims if not c.ok)
+
+    @property
+    def failures(self) -> tuple[str, ...]:
+        return tuple(f"section4 {c.id}: computed value is not finite" for c in self.claims
+                     if not math.isfinite(c.value))
+
+    def by_id(self) -> dict[str, Claim]:
+        return {c.id: c for c in self.claims}
+
+
+def build_section4(robot: ri.Robot = ri.IRB1400) -> Section4Result:
+    """The Section 4 reproduction as a typed result (render with `render_markdown(result.claims)`)."""
+    return Section4Result(robot.name, tuple(section4_claims(robot)))
+
+
+def render_markdown(claims) -> str:
     """The claims as a markdown table."""
     lines = ["| claim | printed | computed | verdict | note |", "|---|---|---|---|---|"]
     for c in claims:

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ref_impl.tolerances import CHAIN_REL, FK_ROT_ATOL
+from ref_impl.tolerances import CHAIN_REL, EPS, FK_ROT_ATOL
 
 from .units import MM_PER_M
 
@@ -21,6 +21,17 @@ SLOPE_BAND = 1e-2
 #: A library's determinant is "resolved" where it exceeds its rounding bound this many times
 #: (relative rounding ≤ 1 %); slopes and signs of a library's det are read only there.
 RESOLVED = 100.0
+
+
+#: Unit roundoff u = EPS/2 = 2⁻⁵³: the unit of the accuracy report.
+U = EPS / 2
+
+
+def conditioning_bound(eps):
+    """16·u·(1 + π/ε): the relative accuracy that float64 inputs allow a factor of (4.1) at distance
+    ε from its zero: each input angle |θ| ≤ π carries u·π of rounding, i.e. u·π/ε relative to the
+    distance; the sines, products and sums of (4.1) add ≤ 16u (16 rounded operations)."""
+    return 16 * U * (1 + np.pi / np.asarray(eps))
 
 
 @dataclass(frozen=True)
@@ -67,3 +78,15 @@ def float32_origin_bounds(rpy: np.ndarray, xyz_m: np.ndarray, reach_mm: float) -
     jac = chain_jacobian_atol(reach_mm) + np.array([[move + drpy * reach_mm]] * 3 + [[drpy]] * 3)
     note = f"float64 bound + float32 origins (Σδrpy = {drpy:.2e} rad, Σδxyz = {dxyz:.2e} mm)"
     return Bounds(CHAIN_REL * reach_mm + move, FK_ROT_ATOL + drpy, jac, note, float32_origins=True)
+
+
+def vendor_flange_bounds(robot) -> Bounds:
+    """A catalogue robot's vendor flange base · T₆ · tool against the vendor chain's own FK (and its
+    LOCAL Jacobian against Ad(tool⁻¹)·⁶J₆·diag(signs)): both sides are float64 chains of the same
+    reach, so twice the chain bound; the adjoint adds one rotation and a cross product with the tool
+    offset |p_tool| ≤ reach, i.e. the angular bound times |p_tool| on the linear rows."""
+    from ref_impl.tolerances import fk_atol_mm, jacobian_atol
+    jac = jacobian_atol(robot)
+    p_tool = float(np.linalg.norm(np.asarray(robot.tool)[:3, 3]))
+    return Bounds(2 * fk_atol_mm(robot), 2 * FK_ROT_ATOL, 2 * jac + 2 * jac[3:4] * p_tool,
+                  "vendor chain vs base·T6·tool: 2× the float64 chain bound, plus the adjoint's cross product")

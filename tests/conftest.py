@@ -1,29 +1,15 @@
-"""Shared fixtures: one seeded generator, robots with readable ids, the FK finite-difference witness."""
+"""Shared fixtures: one seeded generator, robots with readable ids, and session-scoped results that
+several test files (and the report test) share.  Plain helpers are in helpers.py."""
 from __future__ import annotations
-
-import math
 
 import numpy as np
 import pytest
 from hypothesis import settings
 
-import ref_impl as ri
-from ref_impl.tolerances import FD_STEP
+from helpers import ROBOTS, SEED
 
 settings.register_profile("suite", derandomize=True, deadline=None, max_examples=200)
 settings.load_profile("suite")
-
-SEED = 20261213
-N_RANDOM = 5000
-
-#: The paper's robot and signed variants that real robots have (l3 < 0, l1 = 0, l3 = 0).
-ROBOTS = {
-    "irb1400": ri.IRB1400,
-    "negative_l3": ri.Robot(l1=260.0, l2=680.0, l3=-35.0, lambda1=675.0, lambda4=670.0, lambda6=115.0,
-                            lambda7=40.0, name="negative_l3"),
-    "l1_zero": ri.Robot(l1=0.0, l2=450.0, l3=90.0, lambda1=330.0, lambda4=410.0, lambda6=80.0, name="l1_zero"),
-    "l3_zero": ri.Robot(l1=75.0, l2=270.0, l3=0.0, lambda1=335.0, lambda4=295.0, lambda6=80.0, name="l3_zero"),
-}
 
 
 @pytest.fixture
@@ -32,38 +18,28 @@ def rng() -> np.random.Generator:
 
 
 @pytest.fixture(params=list(ROBOTS), ids=list(ROBOTS))
-def robot(request) -> ri.Robot:
+def robot(request):
     return ROBOTS[request.param]
 
 
-def random_q(rng: np.random.Generator, robot: ri.Robot, n: int = N_RANDOM) -> np.ndarray:
-    """n configurations uniform within the robot's limits, (n, 6) [rad]."""
-    lim = robot.limits_array
-    return rng.uniform(lim[:, 0], lim[:, 1], size=(n, 6))
+class Built:
+    """The reports' typed results (crosscheck.report.REPORTS), each built once per session on first
+    use: the tests of a module read the same result that the report-determinism test renders."""
+
+    def __init__(self) -> None:
+        self._cache: dict = {}
+
+    def __getitem__(self, name: str):
+        from crosscheck import report
+        if name not in self._cache:
+            self._cache[name] = report.REPORTS[name].build()
+        return self._cache[name]
+
+    def all(self) -> dict:
+        from crosscheck import report
+        return {name: self[name] for name in report.REPORTS}
 
 
-def body_jacobian_fd(fk, q: np.ndarray, h: float = FD_STEP) -> np.ndarray:
-    """Body Jacobian by central differences of an FK (..., 6) → (..., 4, 4):
-    v = Rᵀ ∂p/∂θ, [ω]× = Rᵀ ∂R/∂θ (skew part).  Returns (..., 6, 6)."""
-    q = np.asarray(q, dtype=np.float64)
-    R = fk(q)[..., :3, :3]
-    cols = []
-    for j in range(6):
-        step = np.zeros(6)
-        step[j] = h
-        dT = (fk(q + step) - fk(q - step)) / (2 * h)
-        v = np.einsum("...kr,...k->...r", R, dT[..., :3, 3])
-        W = np.swapaxes(R, -1, -2) @ dT[..., :3, :3]
-        w = 0.5 * np.stack([W[..., 2, 1] - W[..., 1, 2], W[..., 0, 2] - W[..., 2, 0],
-                            W[..., 1, 0] - W[..., 0, 1]], axis=-1)
-        cols.append(np.concatenate([v, w], axis=-1))
-    return np.stack(cols, axis=-1)
-
-
-def worst(err: np.ndarray) -> str:
-    """Where the largest error is, for assertion messages."""
-    idx = np.unravel_index(np.argmax(err), err.shape)
-    return f"max {err[idx]:.3g} at index {tuple(int(i) for i in idx)}"
-
-
-DEG = math.pi / 180
+@pytest.fixture(scope="session")
+def built() -> Built:
+    return Built()

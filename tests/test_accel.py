@@ -7,7 +7,7 @@ import ref_impl as ri
 from ref_impl import accel
 from ref_impl.tolerances import jacobian_atol, jacobian_det_atol
 
-from conftest import random_q, worst
+from helpers import random_q, worst
 
 
 def test_accel_is_available_in_the_suite():

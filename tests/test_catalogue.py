@@ -5,7 +5,7 @@ from crosscheck import ik_scenarios as sc
 from crosscheck import proofs
 from ref_impl import robots as rb
 
-from test_proofs import _expected
+from helpers import expected_verdict as _expected
 
 CATALOGUE = rb.catalogue()
 

@@ -10,7 +10,7 @@ from crosscheck.tolerances import float32_origin_bounds
 from crosscheck.urdf import END_FRAME, parse_serial_chain, urdf_from_robot
 from ref_impl.tolerances import fk_atol_mm
 
-from conftest import ROBOTS
+from helpers import ROBOTS
 
 #: The paper's robot at the default sample size; the signed variants at a smaller one.
 SIZES = {"irb1400": (None, samples.DEFAULT_N_BASE), "negative_l3": (500, 4), "l1_zero": (500, 4), "l3_zero": (500, 4)}
@@ -18,13 +18,15 @@ FLOAT64_PATHS = {"dh", "urdf", "exact/jacobian()", "exact/autodiff"}
 
 
 @pytest.fixture(scope="module", params=list(SIZES), ids=list(SIZES))
-def result(request):
+def result(request, built):
+    if request.param == "irb1400":                 # the report's own run, shared for the session
+        return built["crosscheck"].family[0]
     n_random, n_base = SIZES[request.param]
     return compare.run(ROBOTS[request.param], n_random=n_random, n_base=n_base)
 
 
 def _is_float64(rec):
-    return not (rec.library == "pytorch_kinematics" and rec.path.startswith("urdf"))
+    return not rec.float32_origins
 
 
 def test_crosscheck_covers_every_library_path_and_set(result):
@@ -58,24 +60,24 @@ def test_crosscheck_determinant_three_ways(result):
 @pytest.mark.parametrize("check", ["slope41_ok", "slope_lib_ok", "sign41_ok", "sign_lib_ok",
                                    "sigma_min_at_zero_ok", "rank_full_ok"])
 def test_crosscheck_near_singular(result, check):
-    near = [r for r in result.records if r.near]
+    near = [r for r in result.records if r.near is not None]
     assert near
-    bad = [f"{r.library}/{r.path}/{r.sample_set}: {r.near}" for r in near if not r.near[check]]
+    bad = [f"{r.library}/{r.path}/{r.sample_set}: {r.near}" for r in near if not getattr(r.near, check)]
     assert not bad, bad
 
 
 def test_crosscheck_rank_is_5_on_each_single_manifold_for_float64_models(result):
     for r in result.records:
-        if r.near and r.near["order"] == 1 and _is_float64(r):
-            assert r.near["rank_at_zero"] == [5], (r.library, r.path, r.sample_set)
-            assert r.near["rank_full_checked"] > 0
+        if r.near is not None and r.near.order == 1 and _is_float64(r):
+            assert r.near.rank_at_zero == (5,), (r.library, r.path, r.sample_set)
+            assert r.near.rank_full_checked > 0
 
 
 def test_crosscheck_slopes_were_measured_for_float64_models(result):
     # a float64 library resolves det on single manifolds: its slope is measured, not skipped
     for r in result.records:
-        if r.near and r.near["order"] == 1 and _is_float64(r):
-            assert np.isfinite(r.near["slope_lib_min"]), (r.library, r.path, r.sample_set)
+        if r.near is not None and r.near.order == 1 and _is_float64(r):
+            assert r.near.n_slopes_lib > 0 and np.isfinite(r.near.slope_lib_min), (r.library, r.path, r.sample_set)
 
 
 def test_crosscheck_pytorch_kinematics_urdf_keeps_float32_origins():
@@ -91,10 +93,11 @@ def test_crosscheck_pytorch_kinematics_urdf_keeps_float32_origins():
 
 
 @pytest.fixture(scope="module", params=list(era.ARMS), ids=list(era.ARMS))
-def arm_result(request):
-    return compare.run_chain(request.param, era.urdf_text(request.param), era.ARMS[request.param])
+def arm_result(request, built):
+    return {res.robot: res for res in built["crosscheck"].arms}[request.param]
 
 
+@pytest.mark.slow
 def test_crosscheck_general_method_on_example_robot_data(arm_result):
     assert {r.path for r in arm_result.records} == {"urdf", "urdf/jacobian()", "urdf/autodiff",
                                                      "exact/jacobian()", "exact/autodiff"}
@@ -125,6 +128,17 @@ def test_crosscheck_is_seeded():
 def test_crosscheck_rejects_unknown_libraries_and_sizes(monkeypatch):
     with pytest.raises(ValueError, match="libraries must be among"):
         compare.providers(ri.IRB1400, ("kdl",))
+    with pytest.raises(ValueError, match="at least one library"):
+        compare.run(ri.IRB1400, n_random=5, libraries=())
+    for n in (0, -3, compare.MAX_N_RANDOM + 1):
+        with pytest.raises(ValueError, match="n_random must be in"):
+            compare.run(ri.IRB1400, n_random=n, libraries=("pinocchio",))
+    with pytest.raises(TypeError, match="n_random must be an int"):
+        compare.run(ri.IRB1400, n_random=2.5, libraries=("pinocchio",))
+    with pytest.raises(ValueError, match="seed must be"):
+        compare.run(ri.IRB1400, n_random=5, seed=-1, libraries=("pinocchio",))
+    with pytest.raises(TypeError, match="Robot of the paper's family"):
+        compare.run("irb1400", n_random=5)
     monkeypatch.setenv("CROSSCHECK_N", "ten")
     with pytest.raises(ValueError, match="CROSSCHECK_N must be a positive integer"):
         samples.n_random_default()

@@ -8,7 +8,7 @@ from crosscheck.urdf import urdf_from_vendor_chain
 from ref_impl import robots as rb
 from ref_impl.tolerances import FK_ROT_ATOL, fk_atol_mm, jacobian_atol
 
-from conftest import worst
+from helpers import worst
 
 CATALOGUE = rb.catalogue()
 VENDOR = [c.name for c in rb.VENDOR_CHAINS]

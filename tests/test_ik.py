@@ -8,7 +8,7 @@ import ref_impl as ri
 from ref_impl import ik
 from ref_impl.tolerances import CHAIN_REL, fk_atol_mm
 
-from conftest import random_q, worst
+from helpers import random_q, worst
 
 ROBOT = ri.IRB1400.with_gripper(150.0)
 DELTA = ri.minimal_increment()

@@ -6,7 +6,7 @@ from hypothesis import strategies as st
 import ref_impl as ri
 from ref_impl.tolerances import fd_atol, fk_atol_mm, jacobian_atol
 
-from conftest import body_jacobian_fd, random_q, worst
+from helpers import body_jacobian_fd, random_q, worst
 
 
 def test_closed_form_3_15_equals_general_method(robot, rng):

@@ -4,7 +4,7 @@ import pytest
 import ref_impl as ri
 from ref_impl.tolerances import FK_ROT_ATOL, fk_atol_mm
 
-from conftest import random_q, worst
+from helpers import random_q, worst
 
 
 def _assert_transform_close(robot, T, T_ref, what):

@@ -4,31 +4,15 @@ import pytest
 import ref_impl as ri
 from crosscheck import printed, proofs
 
-#: The claims that do not simply hold, and the verdict each must get.
-EXPECTED = {
-    ("(4.2)", "S5 = 0 is written Θ5**"): proofs.TYPO,
-    ("(4.2)", "λ4C3 − l3S3 has period π"): proofs.NOTE,
-    ("(4.2)", "conditions for Θ'3** to exist"): proofs.NOTE,
-    ("(3.2)", "dz6 = dx7"): proofs.MISPRINT,
-    ("(3.2)", "'⁶dφy' in (3.2) lacks the index 6"): proofs.TYPO,
-    ("(4.2), l3 = 0", "l3 = 0: Θ'3* = ±90°"): proofs.NOTE,
-    ("(3.4)", "(3.4): row 5 ends"): proofs.TYPO,
-    ("(3.15)", "(3.15): ∂x6/∂Θ'2 and ∂y6/∂Θ'2 have unbalanced brackets"): proofs.TYPO,
-    ("Section 4", "Section 4: the θ'3 correction"): proofs.MISPRINT,
-    ("Fig. 6", "Fig. 6: Θ23(1,2)**"): proofs.TYPO,
-}
-
-
-def _expected(v):
-    for (eq, prefix), verdict in EXPECTED.items():
-        if v.equation == eq and v.claim.startswith(prefix):
-            return verdict
-    return proofs.HOLDS
+from helpers import PROOF_EXPECTED as EXPECTED
+from helpers import expected_verdict as _expected
 
 
 @pytest.fixture(scope="module", params=["symbolic", "irb1400"])
-def verdicts(request):
-    return proofs.run_all(None if request.param == "symbolic" else ri.IRB1400)
+def verdicts(request, built):
+    if request.param == "symbolic":                # the report's own run, shared for the session
+        return list(built["proofs"].verdicts)
+    return proofs.run_all(ri.IRB1400)
 
 
 def test_every_verdict(verdicts):

@@ -9,7 +9,7 @@ import ref_impl as ri
 from ref_impl import robots as rb
 from ref_impl.tolerances import FK_ROT_ATOL, fk_atol_mm
 
-from conftest import worst
+from helpers import worst
 
 CATALOGUE = rb.catalogue()
 VENDOR = [c.name for c in rb.VENDOR_CHAINS]

@@ -7,38 +7,34 @@ import pytest
 from crosscheck import report, section4
 from crosscheck.paper import SECTION4
 from ref_impl.tolerances import fk_atol_mm
-from crosscheck.__main__ import main
 
 README = Path(__file__).resolve().parent.parent / "README.md"
 
 #: The printed claims that our computation finds false, and why (see the claims' notes).
 EXPECTED_FAILURES = {
-    ("gripper_bound_theta3", "worst case"),   # 14.7e-3 omits l3: worst case Δ(√(l3²+λ4²)+λ6+λ7) = 14.80e-3
-    ("gripper_bound_sum", "worst cases"),     # so the sum's worst case is 18.41e-3 > 18.3e-3
+    "gripper_bound_theta3@worst",   # 14.7e-3 omits l3: worst case Δ(√(l3²+λ4²)+λ6+λ7) = 14.80e-3
+    "gripper_bound_sum@worst",      # so the sum's worst case is 18.41e-3 > 18.3e-3
 }
 
 
 @pytest.fixture(scope="module")
-def claims():
-    return section4.section4_claims()
+def claims(built):
+    return list(built["paper_reproduction"].claims)
 
 
 def test_every_claim_has_the_expected_verdict(claims):
-    failed = {(c.key, "worst case" if "worst case over" in c.note else "worst cases") for c in claims if not c.ok}
-    assert failed == EXPECTED_FAILURES
-    assert len(claims) == 18
+    assert {c.id for c in claims if not c.ok} == EXPECTED_FAILURES
+    assert len(claims) == 18 and len({c.id for c in claims}) == 18
 
 
 def test_the_theta5_bound_is_tight_and_the_theta3_bound_is_not(claims):
-    by_key = {}
-    for c in claims:
-        by_key.setdefault(c.key, []).append(c)
+    by_id = {c.id: c for c in claims}
     delta, lam = section4.ri.minimal_increment(), section4.ri.IRB1400.lambda6 + section4.GRIPPER_LAMBDA7_MM
     chord = 2 * lam * math.sin(delta / 2)                 # O7 turns about z4 at radius λ6 + λ7
     # a displacement is a difference of two FK positions, each within fk_atol_mm
     atol = 2 * fk_atol_mm(section4.ri.IRB1400.with_gripper(section4.GRIPPER_LAMBDA7_MM))
-    assert abs(by_key["gripper_bound_theta5"][0].value - chord) <= atol
-    at_fig6, worst = by_key["gripper_bound_theta3"]
+    assert abs(by_id["gripper_bound_theta5"].value - chord) <= atol
+    at_fig6, worst = by_id["gripper_bound_theta3@fig6"], by_id["gripper_bound_theta3@worst"]
     assert at_fig6.value < SECTION4["gripper_bound_theta3"].value < worst.value
 
 
@@ -49,13 +45,16 @@ def test_readme_shows_the_table_the_main_command_prints():
 
 
 @pytest.fixture(scope="module")
-def regenerated(tmp_path_factory):
-    """The main command's reports, written afresh into a temporary folder (one run per session)."""
+def regenerated(tmp_path_factory, built):
+    """The main command's reports, rendered afresh into a temporary folder from the session's
+    shared results (the same builders the main command calls)."""
     out = tmp_path_factory.mktemp("reports")
-    assert main(["report", "--out", str(out)]) == 0
+    written = report.write_reports(out, built=built.all())
+    assert not [f for rep in written for f in rep.failures]
     return out
 
 
+@pytest.mark.slow
 def test_reports_on_main_are_byte_identical_to_a_fresh_run(regenerated):
     # the committed reports were written by another process with the same seed: same bytes
     committed = README.parent / "reports"

@@ -11,7 +11,7 @@ from ref_impl.singularities import SHOULDER, ELBOW, WRIST
 from ref_impl.tolerances import (det_rounding_bound, factor_atol_mm, jacobian_atol, jacobian_det_atol,
                                  root_atol_rad)
 
-from conftest import random_q, worst
+from helpers import random_q, worst
 
 DELTA = ri.minimal_increment(ENCODER_COUNTS, GEAR_RATIO)
 

@@ -1,0 +1,77 @@
+"""Helpers shared by the tests (imported as `helpers`; fixtures live in conftest.py): the robots with
+readable ids, seeded samples, the FK finite-difference witness and assertion messages."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+import ref_impl as ri
+from crosscheck import proofs
+from ref_impl.tolerances import FD_STEP
+
+SEED = 20261213
+N_RANDOM = 5000
+DEG = math.pi / 180
+
+#: The paper's robot and signed variants that real robots have (l3 < 0, l1 = 0, l3 = 0).
+ROBOTS = {
+    "irb1400": ri.IRB1400,
+    "negative_l3": ri.Robot(l1=260.0, l2=680.0, l3=-35.0, lambda1=675.0, lambda4=670.0, lambda6=115.0,
+                            lambda7=40.0, name="negative_l3"),
+    "l1_zero": ri.Robot(l1=0.0, l2=450.0, l3=90.0, lambda1=330.0, lambda4=410.0, lambda6=80.0, name="l1_zero"),
+    "l3_zero": ri.Robot(l1=75.0, l2=270.0, l3=0.0, lambda1=335.0, lambda4=295.0, lambda6=80.0, name="l3_zero"),
+}
+
+
+def random_q(rng: np.random.Generator, robot: ri.Robot, n: int = N_RANDOM) -> np.ndarray:
+    """n configurations uniform within the robot's limits, (n, 6) [rad]."""
+    lim = robot.limits_array
+    return rng.uniform(lim[:, 0], lim[:, 1], size=(n, 6))
+
+
+def body_jacobian_fd(fk, q: np.ndarray, h: float = FD_STEP) -> np.ndarray:
+    """Body Jacobian by central differences of an FK (..., 6) → (..., 4, 4):
+    v = Rᵀ ∂p/∂θ, [ω]× = Rᵀ ∂R/∂θ (skew part).  Returns (..., 6, 6)."""
+    q = np.asarray(q, dtype=np.float64)
+    R = fk(q)[..., :3, :3]
+    cols = []
+    for j in range(6):
+        step = np.zeros(6)
+        step[j] = h
+        dT = (fk(q + step) - fk(q - step)) / (2 * h)
+        v = np.einsum("...kr,...k->...r", R, dT[..., :3, 3])
+        W = np.swapaxes(R, -1, -2) @ dT[..., :3, :3]
+        w = 0.5 * np.stack([W[..., 2, 1] - W[..., 1, 2], W[..., 0, 2] - W[..., 2, 0],
+                            W[..., 1, 0] - W[..., 0, 1]], axis=-1)
+        cols.append(np.concatenate([v, w], axis=-1))
+    return np.stack(cols, axis=-1)
+
+
+def worst(err: np.ndarray) -> str:
+    """Where the largest error is, for assertion messages."""
+    idx = np.unravel_index(np.argmax(err), err.shape)
+    return f"max {err[idx]:.3g} at index {tuple(int(i) for i in idx)}"
+
+
+#: The claims that do not simply hold, and the verdict each must get.
+PROOF_EXPECTED = {
+    ("(4.2)", "S5 = 0 is written Θ5**"): proofs.TYPO,
+    ("(4.2)", "λ4C3 − l3S3 has period π"): proofs.NOTE,
+    ("(4.2)", "conditions for Θ'3** to exist"): proofs.NOTE,
+    ("(3.2)", "dz6 = dx7"): proofs.MISPRINT,
+    ("(3.2)", "'⁶dφy' in (3.2) lacks the index 6"): proofs.TYPO,
+    ("(4.2), l3 = 0", "l3 = 0: Θ'3* = ±90°"): proofs.NOTE,
+    ("(3.4)", "(3.4): row 5 ends"): proofs.TYPO,
+    ("(3.15)", "(3.15): ∂x6/∂Θ'2 and ∂y6/∂Θ'2 have unbalanced brackets"): proofs.TYPO,
+    ("Section 4", "Section 4: the θ'3 correction"): proofs.MISPRINT,
+    ("Fig. 6", "Fig. 6: Θ23(1,2)**"): proofs.TYPO,
+}
+
+
+def expected_verdict(v):
+    """The verdict a proof of crosscheck.proofs must reach: HOLDS unless listed in PROOF_EXPECTED."""
+    for (eq, prefix), verdict in PROOF_EXPECTED.items():
+        if v.equation == eq and v.claim.startswith(prefix):
+            return verdict
+    return proofs.HOLDS

@@ -1,0 +1,94 @@
+"""crosscheck.report: each report marks an injected failure, and the CLI exits 1 naming it."""
+import dataclasses
+import math
+
+import pytest
+
+import ref_impl as ri
+from crosscheck import accuracy, compare, proofs, report, section4
+from crosscheck.__main__ import main
+
+
+def _record(ok: bool, sample_set: str = "random") -> compare.Record:
+    """A record of a provider whose Jacobian is (ok) or is not within its tolerance."""
+    return compare.Record("irb1400", "pinocchio", "dh", sample_set, 10, 1e-13, 1e-16, True,
+                          lin_max_mm=1e-13 if ok else 1e-6, lin_p99_mm=1e-13, ang_max=1e-16, ang_p99=1e-16,
+                          rel_fro_max=1e-16, det_lu_ratio_max=0.01, det_sv_ratio_max=0.01, lin_atol_mm=1e-11,
+                          ang_atol=1e-14, jacobian_compared=True)
+
+
+def _result(*records) -> compare.CrosscheckResult:
+    return compare.CrosscheckResult("irb1400", 1, 10, tuple(records))
+
+
+def test_a_record_fails_only_on_what_it_compared():
+    assert _record(True).ok and _record(True).failures() == []
+    assert _record(False).failures() == ["jacobian"]
+    fk_only = dataclasses.replace(_record(True), jacobian_compared=False)
+    assert [name for name, _ in fk_only.checks()] == ["fk"]
+    with pytest.raises(ValueError, match="at least one sample"):
+        dataclasses.replace(_record(True), n=0)
+
+
+def test_a_crosscheck_result_of_nothing_is_an_error():
+    with pytest.raises(ValueError, match="no comparison was made"):
+        _result()
+
+
+def test_crosscheck_report_marks_an_injected_failure():
+    bad = report.CrosscheckReport((_result(_record(True), _record(False)),), ())
+    assert bad.failures == ("crosscheck irb1400/pinocchio/dh/random: jacobian",)
+    # the render needs one float32 and one float64 record for its prose
+    f32 = dataclasses.replace(_record(True), library="pytorch_kinematics", path="urdf/autodiff", float32_origins=True)
+    text, verdict = report.render_crosscheck(report.CrosscheckReport((_result(_record(False), f32),), ()), "x.png")
+    assert "DISAGREES: jacobian" in text and verdict == "1 of 2 comparisons agree within their tolerances"
+
+
+def test_section4_findings_are_not_failures_but_an_undecided_claim_is():
+    result = section4.build_section4()
+    assert {c.id for c in result.findings} == {"gripper_bound_theta3@worst", "gripper_bound_sum@worst"}
+    assert result.failures == ()
+    broken = dataclasses.replace(result, claims=result.claims[:-1] + (dataclasses.replace(result.claims[-1], value=math.nan),))
+    assert broken.failures and "typical_accuracy" in broken.failures[0]
+    with pytest.raises(ValueError, match="unique"):
+        dataclasses.replace(result, claims=result.claims + result.claims[:1])
+
+
+def test_proofs_report_marks_our_own_derivations_disagreeing():
+    agree = proofs.Verdict("general method = body twist", "(3.12)–(3.14)", proofs.MISPRINT, "s1", internal=True)
+    result = proofs.ProofsResult("symbolic", (agree,))
+    assert result.failures and "body twist" in result.failures[0]
+
+
+def test_accuracy_report_marks_a_row_outside_the_bound():
+    bound = float(accuracy.conditioning_bound(1e-6)) / accuracy.U
+    row = accuracy.AccuracyRow("wrist", 1e-6, {accuracy.REFERENCE_WAY: 3 * bound}, 1.0)
+    assert accuracy.AccuracyResult("irb1400", (row,)).failures
+
+
+def test_robots_report_marks_a_vendor_chain_outside_its_bound():
+    robot = ri.robots.catalogue()["abb_irb2400"]
+    row = report.RobotRow(robot, ri.locus_reachability(robot), _result(_record(True)), 1.0, 1.0, False)
+    assert row.failures and "vendor chain" in row.failures[0]
+    text, verdict = report.render_robots(report.RobotsReport((row,)), {robot.name: "x.png"})
+    assert "DISAGREES" in text and "DISAGREES for some" in verdict
+
+
+@pytest.mark.parametrize("name", list(report.REPORTS))
+def test_cli_exits_1_naming_an_injected_failure_of_every_report(name, monkeypatch, tmp_path, capsys):
+    injected = report.Report(f"{name}.md", "text\n", "verdict", (f"{name}: injected failure",))
+    monkeypatch.setitem(report.REPORTS, name, report.Maker(lambda: None, lambda result, out_dir: injected))
+    assert main(["report", "--only", name, "--out", str(tmp_path)]) == 1
+    assert f"FAILED {name}: injected failure" in capsys.readouterr().err
+    assert (tmp_path / f"{name}.md").read_text() == "text\n"
+
+
+def test_report_only_rejects_an_unknown_name(capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["report", "--only", "nope"])
+    assert exc.value.code == 2
+
+
+def test_make_rejects_an_unknown_report(tmp_path):
+    with pytest.raises(ValueError, match="unknown report"):
+        report.make("nope", tmp_path)
