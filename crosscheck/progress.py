@@ -17,7 +17,7 @@ Where it goes (`mode()`), always to stderr so that stdout stays the commands' re
   longer than `BAR_DELAY_S` shows a tqdm bar (counts, rate, time left when `total` is known; the
   elapsed time otherwise, refreshed every `TICK_S` also while no item finishes); when it ends the
   bar is replaced by the step's one-line summary.  Shorter steps leave nothing.
-- `Mode.LINES` otherwise (redirected, piped, CI): one line per finished step, written when it ends:
+- `Mode.LINES` otherwise (redirected, piped, CI, or tqdm not installed): one line per finished step, written when it ends:
   what, how long, verdict, e.g. ``crosscheck.md — 54.2 s — 1032 of 1032 comparisons agree``.
 - `Mode.OFF`: nothing.
 
@@ -33,7 +33,10 @@ import threading
 import time
 from typing import IO, Iterable, Iterator, TypeVar
 
-from tqdm import tqdm
+try:                                                   # the bar needs tqdm; without it a terminal gets lines
+    from tqdm import tqdm
+except ImportError:                                    # pragma: no cover - tqdm is in the crosscheck extra
+    tqdm = None
 
 #: A step shows its bar only after running this long [s]: shorter steps would only flicker.
 BAR_DELAY_S = 2.0
@@ -67,7 +70,7 @@ def mode(stream: IO[str] | None = None) -> Mode:
     stream = sys.stderr if stream is None else stream
     isatty = getattr(stream, "isatty", None)
     terminal = bool(isatty()) if callable(isatty) else False
-    return Mode.BAR if terminal and not os.environ.get("CI") else Mode.LINES
+    return Mode.BAR if terminal and not os.environ.get("CI") and tqdm is not None else Mode.LINES
 
 
 def format_seconds(seconds: float) -> str:
@@ -146,6 +149,8 @@ class Step:
             raise RuntimeError(f"step {self.what!r} was already started; build a new one")
         self._stream = sys.stderr if self._stream is None else self._stream
         self._mode = mode(self._stream) if self._mode is None else self._mode
+        if self._mode is Mode.BAR and tqdm is None:
+            raise ModuleNotFoundError("progress bars need the package 'tqdm': pip install 'szkodny-dk-verify[crosscheck]'")
         self._start = time.perf_counter()
         if self._mode is Mode.BAR:
             if self.delay == 0:

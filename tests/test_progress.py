@@ -185,3 +185,15 @@ def test_advance_rejects_a_negative_count_and_a_step_runs_once():
     with pytest.raises(RuntimeError, match="already started"):
         with s:
             pass
+
+
+def test_without_tqdm_a_terminal_gets_lines_and_a_forced_bar_names_the_package(monkeypatch):
+    monkeypatch.setattr(progress, "tqdm", None)
+    assert progress.mode(Terminal()) is Mode.LINES
+    out = Terminal()
+    with progress.step("no tqdm", stream=out):
+        pass
+    assert LINE.match(out.getvalue().strip())["what"] == "no tqdm"
+    with pytest.raises(ModuleNotFoundError, match="'tqdm'"):
+        with progress.step("forced", stream=out, mode=Mode.BAR):
+            pass
