@@ -223,9 +223,14 @@ class LocusZero:
         return math.remainder(float(theta[2]) - self.value(robot, float(theta[1])), 2 * math.pi)
 
 
+def _text(value: object) -> str:
+    """The text of a label of ref_impl.ik: an Enum's value, else str (a StrEnum is both)."""
+    return value.value if isinstance(value, Enum) else str(value)
+
+
 def zero_of_guard(robot: ri.Robot, name: str, theta: np.ndarray) -> LocusZero:
     """The zero of the guard family `name` (as logged by `apply_guards`) nearest to θ' (6,)."""
-    name = str(name)
+    name = _text(name)
     theta = np.asarray(theta, dtype=np.float64)
     if name == "theta5_star":
         return LocusZero(Locus.WRIST, int(np.clip(round(theta[4] / math.pi), -1, 1)))
@@ -626,7 +631,7 @@ _STATUS = getattr(ik, "Status", None)
 def ik_status(value: object) -> object:
     """A status of ref_impl.ik as its enum (`ik.Status`) where ref_impl.ik defines one, else as its
     text; either compares equal to the text of its value."""
-    return _STATUS(str(value)) if _STATUS is not None else str(value)
+    return _STATUS(_text(value)) if _STATUS is not None else _text(value)
 
 
 CONVERGED = ik_status("converged")
@@ -679,7 +684,7 @@ def run_scenario(robot: ri.Robot, s: Scenario, methods: dict = METHODS) -> list[
     gripper = robot.with_gripper(GRIPPER_LAMBDA7_MM)
     E = ri.gripper_matrix(gripper)
     limits = np.radians(ASSUMED_AXIS_SPEED_DEG_S)
-    ok = {str(CONVERGED), str(CONVERGED_GUARDED)}
+    ok = {_text(CONVERGED), _text(CONVERGED_GUARDED)}
     out = []
     for label, (method, opts) in methods.items():
         res = ik.solve_trajectory(robot, s.theta_start, s.poses, method=method, check_limits=s.check_limits, **opts)
@@ -689,7 +694,7 @@ def run_scenario(robot: ri.Robot, s: Scenario, methods: dict = METHODS) -> list[
             X = ri.forward_kinematics(gripper, res.theta[solved]) @ E
             grip = float(np.max(np.linalg.norm(X[:, :3, 3] - (s.poses[solved] @ E)[:, :3, 3], axis=1)))
         speed = ik.joint_speed_check(s.theta_start, res, DT_S, limits)
-        bad = [x for x in res.status if str(x) not in ok]
+        bad = [x for x in res.status if _text(x) not in ok]
         crossed = bool(np.any(~ri.within_limits(robot, res.theta[solved]))) if solved.any() else False
         out.append(IKRecord(
             s.name, s.kind, s.zero, label, res.success, ik_status(bad[0]) if bad else CONVERGED, res.message,

@@ -104,6 +104,26 @@ def test_zero_of_guard_names_the_nearest_zero_of_the_guards_family():
         sc.zero_of_guard(r, "theta4_star", q)
 
 
+@pytest.mark.parametrize("name", ["fanuc_m10ia", "abb_irb4600_60_205", "kuka_kr16_2"])
+def test_guard_offsets_and_zero_of_guard_agree_with_apply_guards(name):
+    # ref_impl.ik.apply_guards is the witness: it fires within Δθ'min of a zero and not beyond
+    robot = CATALOGUE[name]
+    zero6 = np.zeros(6)
+    for z in sc.reachable_zeros(robot):
+        q = sc.design(robot, z).q_s.copy()
+        for factor, fires in ((0.5, True), (2.0, False)):
+            p = q.copy()
+            p[z.joint] += factor * DELTA
+            column = 0 if z.locus is Locus.WRIST else (1 if z.locus is Locus.ELBOW else 2)
+            # offsets of a few additions of angles ≤ 2π: within root_atol_rad
+            assert sc.guard_offsets(robot, p)[column] == pytest.approx(factor * DELTA, abs=root_atol_rad()), z.label
+            corrected, names = ik.apply_guards(robot, p, zero6, zero6, DELTA, DELTA)
+            assert (z.branch.logged_as in [str(getattr(n, "value", n)) for n in names]) == fires, (z.label, names)
+            if fires:
+                assert sc.zero_of_guard(robot, z.branch.logged_as, p) == z
+                assert abs(z.offset(robot, corrected)) == pytest.approx(DELTA, abs=root_atol_rad())
+
+
 def test_irb1400_keeps_the_scenario_names_of_its_reports():
     names = [s.name for s in _scenarios("irb1400")]
     assert set(IRB1400_NAMES) <= set(names)
@@ -148,7 +168,7 @@ def _on_zero(robot, zero, q):
     vanishes to the rounding of the factor plus the zero's own rounding times |∂factor/∂θ'| ≤ R."""
     R = math.hypot(robot.l3, robot.lambda4)
     f = abs(ri.singular_factors(robot, q)[zero.locus.factor])
-    if zero.locus is Locus.WRIST:
+    if zero.locus is Locus.WRIST:                     # |sin(fl(kπ))| ≤ u·kπ, plus sin's own rounding
         return f, EPS * math.pi * abs(zero.root) + EPS
     return f, factor_atol_mm(robot) + R * root_atol_rad()
 
@@ -439,6 +459,7 @@ def test_every_guard_branch_is_needed_on_some_catalogue_robot(monkeypatch, branc
     dropped = [_solve_logging_jacobians(monkeypatch, robot, s) for s in lins]
     assert any(not record.success for record, _ in dropped), (name, branch, [r.message for r, _ in dropped])
     assert all(zero not in record.guarded for record, _ in dropped)
+    # without the branch, ⁶J₆ is evaluated (much) closer than Δθ'min to the zero
     assert min(off[:, column].min() for _, off in dropped) < DELTA / 2
 
 
