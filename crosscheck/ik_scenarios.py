@@ -248,7 +248,8 @@ def zero_of_guard(robot: ri.Robot, name: str, theta: np.ndarray) -> LocusZero:
 
 
 def guard_offsets(robot: ri.Robot, theta: np.ndarray) -> np.ndarray:
-    """The angular distances `apply_guards` compares with Δθ'min at θ' (6,), (3,) [rad]:
+    """The angular distances `apply_guards` compares with Δθ'min at θ' (6,), (3,) [rad], in the
+    order of the factors (`Locus.factor`):
     wrist |θ'5 − kπ|, elbow |θ'3 − Θ'3* − kπ| (nearest k), shoulder min over Θ'3(1,2)**(θ'2) of
     |θ'3 − Θ'3**| modulo 2π (inf where (4.2) has no real root)."""
     theta = np.asarray(theta, dtype=np.float64)

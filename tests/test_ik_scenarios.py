@@ -114,7 +114,7 @@ def test_guard_offsets_and_zero_of_guard_agree_with_apply_guards(name):
         for factor, fires in ((0.5, True), (2.0, False)):
             p = q.copy()
             p[z.joint] += factor * DELTA
-            column = 0 if z.locus is Locus.WRIST else (1 if z.locus is Locus.ELBOW else 2)
+            column = z.locus.factor                   # guard_offsets are in the factors' order
             # offsets of a few additions of angles ≤ 2π: within root_atol_rad
             assert sc.guard_offsets(robot, p)[column] == pytest.approx(factor * DELTA, abs=root_atol_rad()), z.label
             corrected, names = ik.apply_guards(robot, p, zero6, zero6, DELTA, DELTA)
@@ -261,7 +261,9 @@ def test_elbow_lins_touch_the_boundary_of_the_workspace_from_inside(name):
             assert 0 < math.hypot(O4[0], O4[1]) < robot.l1, zero.label
         T = ri.forward_kinematics(robot, d.q_s)
         for s in np.linspace(-d.half_length, d.half_length, 2 * d.half_length + 1):
-            ok, why = ik.wrist_centre_reachable(robot, sc._shifted(T, s * d.direction))
+            P = T.copy()
+            P[:3, 3] += s * d.direction
+            ok, why = ik.wrist_centre_reachable(robot, P)
             assert ok, (zero.label, s, why)
 
 
@@ -446,7 +448,7 @@ def test_every_guard_branch_is_needed_on_some_catalogue_robot(monkeypatch, branc
     name, zero = _witness(branch)
     robot, scen = CATALOGUE[name], _by_name(name)
     lins = [scen[sc.scenario_name(k, zero)] for k in (ScenarioKind.FROM, ScenarioKind.THROUGH)]
-    column = 0 if zero.locus is Locus.WRIST else (1 if zero.locus is Locus.ELBOW else 2)
+    column = zero.locus.factor                        # guard_offsets are in the factors' order
     for s in lins:
         record, offsets = _solve_logging_jacobians(monkeypatch, robot, s)
         assert record.success, (name, s.name, record.message)
@@ -500,6 +502,6 @@ def test_every_guard_branch_fires_on_the_catalogue():
 @pytest.mark.slow
 def test_the_same_seed_gives_the_same_records():
     a, b = _guarded_run("fanuc_m10ia"), sc.run_all(CATALOGUE["fanuc_m10ia"], methods={sc.GUARDED: sc.METHODS[sc.GUARDED]})
-    assert a.records == b.records
+    assert [repr(r) for r in a] == [repr(r) for r in b]      # repr: exact floats, NaN equal to NaN
     for x, y in zip(a, b):
         assert np.array_equal(x.trajectory.theta, y.trajectory.theta, equal_nan=True)
