@@ -54,11 +54,6 @@ def _require(parser: argparse.ArgumentParser, command: str, extra_modules: tuple
                        f"pip install '{DISTRIBUTION}[{extra}]'\n")
 
 
-def _progress(i: int, n: int, name: str) -> None:
-    """One line per step on stderr (a terminal, or CI's log): what is being done."""
-    print(f"[{i}/{n}] {name} …", file=sys.stderr, flush=True)
-
-
 def _report_failures(failures) -> int:
     for f in failures:
         print(f"FAILED {f}", file=sys.stderr)
@@ -70,7 +65,7 @@ def _cmd_report(args) -> int:
     result = section4.build_section4()
     print(report.main_table(result), end="")
     start = time.perf_counter()
-    written = report.write_reports(args.out, only=tuple(args.only) or None, progress=_progress)
+    written = report.write_reports(args.out, only=tuple(args.only) or None)
     for rep in written:
         print(f"wrote {args.out}/{rep.name}: {rep.verdict}")
     if args.update_readme is not None:
@@ -81,11 +76,16 @@ def _cmd_report(args) -> int:
 
 
 def _cmd_crosscheck(args) -> int:
-    from . import compare, render
-    results = [compare.run(ROBOTS[args.robot], n_random=args.n, seed=args.seed, libraries=args.libraries)]
+    from . import compare, progress, render
+    results = []
+    with progress.step(f"cross-check {args.robot}") as step:
+        results.append(compare.run(ROBOTS[args.robot], n_random=args.n, seed=args.seed, libraries=args.libraries))
+        step.verdict = f"{len(results[0].failures())} of {len(results[0].records)} records disagree"
     for arm in args.arm:
-        results.append(compare.run_chain(arm, arms.urdf_text(arm), arms.ARMS[arm], n_random=args.n,
-                                         seed=args.seed, libraries=args.libraries))
+        with progress.step(f"cross-check {arm} (general method)") as step:
+            results.append(compare.run_chain(arm, arms.urdf_text(arm), arms.ARMS[arm], n_random=args.n,
+                                             seed=args.seed, libraries=args.libraries))
+            step.verdict = f"{len(results[-1].failures())} of {len(results[-1].records)} records disagree"
     print(render.errors_table(results))
     print(render.near_singular_table(results[:1]))
     n = sum(res.n_comparisons for res in results)
@@ -95,8 +95,10 @@ def _cmd_crosscheck(args) -> int:
 
 
 def _cmd_prove(args) -> int:
-    from . import proofs
-    result = proofs.build_proofs(None if args.robot == "symbolic" else ROBOTS[args.robot])
+    from . import progress, proofs
+    with progress.step(f"proofs ({args.robot})") as step:
+        result = proofs.build_proofs(None if args.robot == "symbolic" else ROBOTS[args.robot])
+        step.verdict = f"{len(result.verdicts)} verdicts, {len(result.errata)} errata"
     for v in result.verdicts:
         print(f"{v.verdict:14s} {v.equation:14s} {v.claim}" + (f"   [residual {v.residual}]" if v.residual not in ("", "0") else ""))
     err = result.errata
@@ -108,10 +110,12 @@ def _cmd_prove(args) -> int:
 
 def _cmd_ik(args) -> int:
     from . import ik_scenarios as sc
-    records = sc.run_all(ROBOTS[args.robot])
-    print(sc.render_markdown(records), end="")
-    bad = [f"guarded on {r.scenario}: {r.message}" for r in records if r.method == "guarded" and not r.success]
-    return _report_failures(bad)
+    from . import progress
+    with progress.step(f"Section 5 scenarios on {args.robot}") as step:
+        result = sc.run_all(ROBOTS[args.robot])
+        step.verdict = f"{len(result.failures)} failures in {len(result.records)} runs"
+    print(sc.render_markdown(result), end="")
+    return _report_failures([str(f) for f in result.failures])
 
 
 def _libraries(text: str) -> tuple[str, ...]:

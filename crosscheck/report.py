@@ -185,82 +185,62 @@ def render_proofs(result) -> tuple[str, str]:
     return text, verdict
 
 
-@dataclass(frozen=True)
-class IKReport:
-    """Section 5's scenarios on IRB-1400 solved by every method, and the guarded paths for the figure."""
-
-    robot: ri.Robot
-    records: tuple
-    singular: tuple[str, ...]            # the scenarios through a singular configuration
-    beside: tuple[str, ...]              # the scenarios 1 mm beside one
-    paths: dict                          # scenario → (θ'start, guarded TrajectoryResult), non-random ones
-
-    def record(self, scenario: str, method: str):
-        return {(r.scenario, r.method): r for r in self.records}[(scenario, method)]
-
-    @property
-    def failures(self) -> tuple[str, ...]:
-        return tuple(f"ik: guarded failed on {n}: {self.record(n, 'guarded').message}" for n in self.singular
-                     if not self.record(n, "guarded").success)
-
-
-def build_ik(robot: ri.Robot = ri.IRB1400) -> IKReport:
+def build_ik(robot: ri.Robot = ri.IRB1400):
+    """Section 5's scenarios for `robot` solved by every method (crosscheck.ik_scenarios)."""
     from . import ik_scenarios as sc
-    from ref_impl import ik
-    scen = sc.scenarios(robot)
-    records = tuple(sc.run_all(robot))
-    special = [s for s in scen if not s.name.startswith("random")]
-    paths = {s.name: (s.theta_start, ik.solve_trajectory(robot, s.theta_start, s.poses, method="guarded",
-                                                         check_limits=s.check_limits)) for s in special}
-    singular = tuple(s.name for s in special if "beside" not in s.name)
-    beside = tuple(s.name for s in special if "beside" in s.name)
-    return IKReport(robot, records, singular, beside, paths)
+    return sc.run_all(robot)
 
 
-def _ik_findings(result: IKReport) -> str:
+def _ik_findings(result) -> str:
     """The findings paragraph, computed from the records."""
-    methods = list(dict.fromkeys(r.method for r in result.records))
-    singular_fail = {m: [(n, result.record(n, m).status) for n in result.singular if not result.record(n, m).success]
-                     for m in methods}
-    guarded = [result.record(n, "guarded") for n in result.singular]
+    from . import ik_scenarios as sc
+    methods = list(sc.METHODS)
+    singular = [r.scenario for r in result.singular()]
+    beside = [r.scenario for r in result.select(method=sc.GUARDED, kinds=[sc.ScenarioKind.BESIDE])]
     parts = []
     for m in methods:
-        bad = singular_fail[m]
-        parts.append(f"{m} passes {len(result.singular) - len(bad)} of {len(result.singular)} singular LINs"
-                     + (" (stops on " + "; ".join(f"{n}: {st}" for n, st in bad) + ")" if bad else ""))
-    speeds = {m: max(result.record(n, m).joint_speed_ratio for n in result.beside) for m in methods
-              if all(result.record(n, m).success for n in result.beside)}
-    text = "Findings (computed from the table): " + "; ".join(parts) + ". "
-    text += (f"The guarded iteration's largest gripper error on them is "
-             f"{max(r.max_gripper_error_mm for r in guarded):.2g} mm. ")
-    if speeds:
-        text += ("1 mm beside a singular via-point, the methods that converge there demand up to "
-                 + ", ".join(f"{v:.3g}× ({m})" for m, v in speeds.items())
-                 + " the assumed axis speeds (Section 5's last paragraphs).")
+        stops = [r for r in result.singular(m) if not r.success]
+        statuses = sorted({str(r.status) for r in stops})
+        parts.append(f"{m} passes {len(singular) - len(stops)} of {len(singular)}"
+                     + (f" (stops: {', '.join(statuses)})" if stops else ""))
+    text = ("Findings (computed from the table), on the LINs that start on or pass through a singular "
+            "configuration: " + "; ".join(parts) + ". "
+            f"The guarded iteration's largest gripper error there is {result.worst_gripper_error_mm():.3g} mm "
+            f"(bound {result.gripper_bound_mm:.3g} mm). ")
+    if beside:
+        speeds = {m: max(result.record(n, m).joint_speed_ratio for n in beside) for m in methods
+                  if all(result.record(n, m).success for n in beside)}
+        failing = {m: sum(not result.record(n, m).success for n in beside) for m in methods}
+        text += ("1 mm beside a singular via-point (reported, not judged): "
+                 + "; ".join(f"{m} fails on {k} of {len(beside)}" for m, k in failing.items()) + ". ")
+        if speeds:
+            text += ("The methods that converge on all of them demand up to "
+                     + ", ".join(f"{v:.3g}× ({m})" for m, v in speeds.items())
+                     + " the assumed axis speeds (Section 5's last paragraphs).")
     return text
 
 
-def render_ik(result: IKReport, figure: str) -> tuple[str, str]:
+def render_ik(result, figure: str) -> tuple[str, str]:
     """(markdown, overall verdict) of Section 5's guarded iteration against the baselines."""
     from . import ik_scenarios as sc
     from ref_impl import ik
-    guarded = [result.record(n, "guarded") for n in result.singular]
-    guarded_ok = all(r.success for r in guarded)
-    worst_grip = max(r.max_gripper_error_mm for r in guarded)
-    delta = ri.minimal_increment()
-    bound = ik.guard_error_bound(result.robot.with_gripper(sc.GRIPPER_LAMBDA7_MM), delta, delta)[0]
-    plain_fail = [n for n in result.singular if not result.record(n, "plain").success]
-    verdict = (f"guarded iteration passes {'all' if guarded_ok else 'NOT all'} {len(result.singular)} singular LINs, "
-               f"gripper error ≤ {worst_grip:.2g} mm (paper: 18.3·10⁻³); the plain solve stops on {len(plain_fail)}")
+    singular = result.singular()
+    plain_fail = [r for r in result.singular("plain") if not r.success]
+    verdict = (f"guarded iteration passes {'all' if result.ok else 'NOT all'} {len(singular)} singular LINs, "
+               f"gripper error ≤ {result.worst_gripper_error_mm():.2g} mm (bound {result.gripper_bound_mm:.2g} mm; "
+               f"paper: 18.3·10⁻³); the plain solve stops on {len(plain_fail)}")
+    loci = ", ".join(f"{z.locus.value} {z.label}" for z in sc.reachable_zeros(result.robot))
     text = (GENERATED + "# Section 5: the guarded iterative IK against DLS and SVD (IRB-1400)\n\n"
             f"LIN motions at {sc.SPEED_MM_S:g} mm/s with a {sc.DT_S * 1000:g} ms time step (1 mm between "
-            "via-points), constant orientation, through and 1 mm beside the wrist singularity θ'5 = 0 and the "
-            "reachable shoulder singularity Θ'3(1)** of Fig. 6, one starting at the singular home of Fig. 4, and "
+            "via-points), designed for this robot from its own geometry and limits: one from the singular home of "
+            f"Fig. 4, and for each singular zero reachable within the limits ({loci}) a LIN through it (and one "
+            "starting on it where that is how the zero is met) and one 1 mm beside it, plus "
             f"{sc.N_RANDOM_LINS} random LINs away from every singular manifold. Each via-point is iterated from the "
             f"previous solution to |Δp| ≤ {ik.DEFAULTS['tol_mm']:g} mm and |Δφ| ≤ {ik.DEFAULTS['tol_rad']:g} rad "
             f"within {ik.DEFAULTS['max_iter']} iterations; a guarded via-point is accepted within the guards' own "
             f"error bound. Gripper error: O7 with λ7 = {sc.GRIPPER_LAMBDA7_MM:g} mm against the required X; the "
-            f"guards' bound Δ(√(l3² + λ4²) + λ6 + λ7) + Δ(λ6 + λ7) = {bound:.3g} mm. Joint speed: the largest "
+            f"guards' bound Δ(√(l3² + λ4²) + λ6 + λ7) + Δ(λ6 + λ7) (+ the iteration's tolerances) = "
+            f"{result.gripper_bound_mm:.3g} mm. Joint speed: the largest "
             "|Δθ'|/(dt·limit) with the assumed axis speeds "
             f"{', '.join(f'{x:g}' for x in sc.ASSUMED_AXIS_SPEED_DEG_S)} °/s (an assumption: the paper gives none). "
             "The near-singular LINs are solved without the joint-limit stop, to show the motion they demand.\n\n"
@@ -269,15 +249,18 @@ def render_ik(result: IKReport, figure: str) -> tuple[str, str]:
             f"w0 = {ik.DEFAULTS['manipulability_threshold']:g}; the truncated SVD drops σ < "
             f"{ik.DEFAULTS['sv_rtol']:g}·σ_max.\n\n"
             + _ik_findings(result) + "\n\n"
-            + sc.render_markdown(list(result.records)) + f"\n![joint trajectories of the guarded solution](figures/{figure})\n\n"
+            + sc.render_markdown(result) + f"\n![joint trajectories of the guarded solution](figures/{figure})\n\n"
             + environment_block(sc.SCENARIO_SEED))
     return text, verdict
 
 
 def _ik_report(result, out_dir: Path) -> Report:
     from . import figures
-    fig = figures.joint_trajectories(result.paths, out_dir / "figures" / "ik_joint_trajectories_irb1400.png")
-    return Report("ik.md", *render_ik(result, fig), result.failures)
+    from . import ik_scenarios as sc
+    K = sc.ScenarioKind
+    paths = result.trajectories([K.HOME, K.FROM, K.THROUGH, K.BESIDE])
+    fig = figures.joint_trajectories(paths, out_dir / "figures" / f"ik_joint_trajectories_{result.robot.name}.png")
+    return Report("ik.md", *render_ik(result, fig), tuple(str(f) for f in result.failures))
 
 
 def render_accuracy(result, figure: str) -> tuple[str, str]:
@@ -528,19 +511,19 @@ def write_index(out_dir: Path, reports: list[Report]) -> None:
     (out_dir / "README.md").write_text(index, encoding="utf-8")
 
 
-def write_reports(out_dir: Path, only: tuple[str, ...] | None = None, progress=None,
-                  built: dict | None = None) -> list[Report]:
+def write_reports(out_dir: Path, only: tuple[str, ...] | None = None, built: dict | None = None) -> list[Report]:
     """Write every report (or those named in `only`) into out_dir and, for a full run, the index;
-    return the Reports.  progress: optional callable(i, n, name) called before each report;
-    built: typed results already built, by report name (the tests share them)."""
+    return the Reports.  built: typed results already built, by report name (the tests share them).
+    Each report is a `progress.step` (a bar on a terminal, a line per report elsewhere)."""
+    from . import progress
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     names = list(REPORTS) if only is None else list(only)
     written = []
     for i, name in enumerate(names, start=1):
-        if progress is not None:
-            progress(i, len(names), name)
-        rep = make(name, out_dir, (built or {}).get(name))
+        with progress.step(f"[{i}/{len(names)}] {name}") as step:
+            rep = make(name, out_dir, (built or {}).get(name))
+            step.verdict = rep.verdict + (f" ({len(rep.failures)} FAILED)" if rep.failures else "")
         (out_dir / rep.name).write_text(rep.text, encoding="utf-8")
         written.append(rep)
     if only is None:

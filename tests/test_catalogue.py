@@ -1,4 +1,4 @@
-"""Proofs and IK scenarios for every catalogue robot (parametrised)."""
+"""Proofs and IK scenarios for every catalogue robot (parametrised; long, so marked slow)."""
 import pytest
 
 from crosscheck import ik_scenarios as sc
@@ -8,6 +8,7 @@ from ref_impl import robots as rb
 from helpers import expected_verdict as _expected
 
 CATALOGUE = rb.catalogue()
+pytestmark = pytest.mark.slow
 
 
 @pytest.mark.parametrize("name", list(CATALOGUE))
@@ -20,8 +21,6 @@ def test_proofs_hold_with_every_robots_exact_values(name):
 
 @pytest.mark.parametrize("name", list(CATALOGUE))
 def test_guarded_ik_passes_every_singular_lin_of_every_robot(name):
-    records = sc.run_all(CATALOGUE[name])
-    guarded = [r for r in records if r.method == "guarded" and "beside" not in r.scenario]
-    assert guarded and all(r.success for r in guarded), [(r.scenario, r.message) for r in guarded if not r.success]
-    plain_home = [r for r in records if r.method == "plain" and "singular home" in r.scenario]
-    assert plain_home and plain_home[0].status == "singular"
+    res = sc.run_all(CATALOGUE[name], methods={k: sc.METHODS[k] for k in ("guarded", "plain")})
+    assert res.failures == (), [str(f) for f in res.failures]
+    assert res.record(sc.scenario_name(sc.ScenarioKind.HOME), "plain").status == sc.SINGULAR
