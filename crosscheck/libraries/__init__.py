@@ -99,11 +99,15 @@ class Library(Protocol):
 REGISTRY = {
     "pinocchio": "crosscheck.libraries.pinocchio",
     "pytorch_kinematics": "crosscheck.libraries.pytorch_kinematics",
+    "opw": "crosscheck.libraries.opw",
+    "rtb": "crosscheck.libraries.rtb",
 }
 #: Registry name → the top-level module of the library itself (what must be importable).
 REQUIRES = {
     "pinocchio": "pinocchio",
     "pytorch_kinematics": "pytorch_kinematics",
+    "opw": "py_opw_kinematics",
+    "rtb": "roboticstoolbox",
 }
 
 
