@@ -1,7 +1,7 @@
 """OPW's analytic inverse kinematics as the ground truth of the paper's inverse problem (Section 5).
 
 For a pose T₆ the analytic solver returns every branch at once (`crosscheck.libraries.opw`): two
-shoulders × two elbows × two wrists.  Three uses here:
+shoulders × two elbows × two wrists.  Four uses here:
 
 * `containment`: for each sampled θ', the branches of T₆(θ') contain θ' to a derived joint
   tolerance (`ik_joint_atol`), modulo 2π per joint (OPW wraps to (−π, π] and never applies limits);
@@ -31,8 +31,8 @@ from ref_impl.robot import as_joint_array, require_robot
 from ref_impl.tolerances import CHAIN_REL, EPS, FK_ROT_ATOL, factor_atol_mm, fk_atol_mm, root_atol_rad
 
 from . import samples as smp
-from .tolerances import chain_jacobian_atol
 from .libraries import opw
+from .tolerances import chain_jacobian_atol
 
 #: Backward error of an analytic branch, as a dimensionless pose error (position / reach, rotation):
 #: the sampled T₆ is within a float64 chain's bound of the exact pose (CHAIN_REL·reach per position
@@ -116,12 +116,14 @@ class NearestBranch(NamedTuple):
 
 
 def _nearest(theta: np.ndarray, branches: opw.Branches) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(distance (N,), slot (N,) or −1, distances to every branch (N, 8) with NaN rows as inf)."""
-    d = joint_distance(branches.theta, theta[..., None, :])
-    d = np.where(branches.exists, d, np.inf)
+    """(distance (N,), slot (N,), label (N, 3)) of the branch nearest to θ'; slot and label −1 where
+    no branch exists."""
+    d = np.where(branches.exists, joint_distance(branches.theta, theta[..., None, :]), np.inf)
     slot = np.argmin(d, axis=-1)
     dist = np.take_along_axis(d, slot[..., None], axis=-1)[..., 0]
-    return dist, np.where(np.isfinite(dist), slot, -1), d
+    slot = np.where(np.isfinite(dist), slot, -1)
+    label = np.where(slot[..., None] >= 0, branches.labels[np.maximum(slot, 0)], -1).astype(np.int8)
+    return dist, slot, label
 
 
 def nearest_branch(robot: ri.Robot, theta, T6) -> NearestBranch:
@@ -133,9 +135,7 @@ def nearest_branch(robot: ri.Robot, theta, T6) -> NearestBranch:
     if theta.shape[:-1] != T6.shape[:-2]:
         raise ValueError(f"theta (..., 6) and T6 (..., 4, 4) must have the same leading shape, "
                          f"got {theta.shape} and {T6.shape}")
-    branches = opw.inverse_kinematics(robot, T6)
-    dist, slot, _ = _nearest(theta, branches)
-    label = np.where(slot[..., None] >= 0, branches.labels[np.maximum(slot, 0)], -1).astype(np.int8)
+    dist, _, label = _nearest(theta, opw.inverse_kinematics(robot, T6))
     return NearestBranch(dist, label)
 
 
@@ -192,10 +192,8 @@ class Containment:
 def containment(robot: ri.Robot, s: smp.SampleSet) -> Containment:
     """`Containment` of the configurations of one sample set."""
     T6 = ri.forward_kinematics(robot, s.q)
-    branches = opw.inverse_kinematics(robot, T6)
-    dist, slot, _ = _nearest(s.q, branches)
+    dist, _, label = _nearest(s.q, opw.inverse_kinematics(robot, T6))
     atol, first = ik_joint_atol(robot, s.q)
-    label = np.where(slot[:, None] >= 0, branches.labels[np.maximum(slot, 0)], -1).astype(np.int8)
     return Containment(robot.name, s.name, dist, atol, first, label, factor_labels(robot, s.q),
                        factor_signs_resolved(robot, s.q, atol))
 
@@ -255,8 +253,7 @@ class PeerFact:
     branches_mean: branches returned per pose (of 8); no_branch: poses with none at all;
     first_order: poses where `ik_joint_atol` holds, and contained: how many of those a branch
     contains within it (the rest of the poses are too near the locus for a joint bound);
-    nearest_max [rad]: the largest distance to the
-    nearest branch (inf if some pose has none); joint_err_max (6,) [rad]: per joint, the largest
+    nearest_max [rad]: the largest distance to the nearest branch (inf if some pose has none); joint_err_max (6,) [rad]: per joint, the largest
     |wrap(θ̃ − θ')| of the nearest branch (θ₁ on the shoulder locus, θ₄ and θ₆ on the wrist locus);
     pose_err_mm / pose_err_rot: the largest |T₆(θ̃) − T₆| of any returned branch, and pose_ok the
     share of branches within `pose_atol` (a branch is judged by the pose it reaches).
