@@ -43,6 +43,9 @@ def test_crosscheck_opw_is_registered_as_an_fk_and_ik_library():
     assert [(p.library, p.path, p.jacobian) for p in providers] == [("opw", "parameters", None)]
     assert adapter.reference_provider(ri.IRB1400).path == "parameters"
     assert adapter.chain_providers("<robot/>", "tool0", None) == []
+    T6 = ri.forward_kinematics(ri.IRB1400, np.zeros((2, 6)))
+    np.testing.assert_array_equal(adapter.inverse_kinematics(ri.IRB1400, T6).theta,
+                                  opw.inverse_kinematics(ri.IRB1400, T6).theta)
 
 
 def test_crosscheck_opw_parameter_map_of_the_paper_robot():

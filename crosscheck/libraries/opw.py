@@ -25,7 +25,8 @@ The library's joint convention is raw = sign·user − offset (`raw_from_theta`)
 directly.  Lengths stay in mm (OPW is unit-free), so nothing else is converted.
 
 What the library gives: FK (`Robot.batch_forward`, Rust, returned through scipy's `RigidTransform`:
-the rotation makes a quaternion round trip, a few EPS, inside `FK_ROT_ATOL`); all eight IK branches
+`from_matrix` sends the rotation through a quaternion and back, which moved entries by ≤ 3·EPS
+here, inside `FK_ROT_ATOL`; poses handed to the IK take the same path, hence `as_poses`); all eight IK branches
 (`Robot.reach`: slot s = 4·wrist + 2·shoulder + elbow, NaN rows where a branch does not exist, angles
 wrapped to (−π, π], limits never applied) with σ_min of its Jacobian and |sin φ₅|.  It exposes no
 Jacobian, so its providers have ``jacobian=None`` and its capabilities no `Capability.JACOBIAN`.
@@ -212,6 +213,10 @@ class Opw:
 
     def chain_providers(self, urdf_text: str, tip: str, chain: SerialChain) -> list[Provider]:
         return []                                # OPW models the paper's family only, not any chain
+
+    def inverse_kinematics(self, robot: ri.Robot, T6) -> Branches:
+        """`Capability.IK`: every analytic branch of poses T₆ (N, 4, 4) [mm] (`inverse_kinematics`)."""
+        return inverse_kinematics(robot, T6)
 
 
 LIBRARY = Opw()
