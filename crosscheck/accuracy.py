@@ -80,7 +80,9 @@ def measure(robot: ri.Robot = ri.IRB1400, eps: np.ndarray = EPS_GRID, n_base: in
     ⁶J₆ (their `reference_provider`) is measured too; default every installed one, () none."""
     rng = np.random.default_rng(seed)
     selected = lib.available() if libraries is None else (lib.check_names(libraries) if len(libraries) else ())
-    providers = {f"LU det, {lib.get(n).title} J": lib.get(n).reference_provider(robot).jacobian for n in selected}
+    refs = {n: lib.get(n).reference_provider(robot) for n in selected}
+    providers = {f"LU det, {lib.get(n).title} J": p.jacobian for n, p in refs.items()
+                 if p.jacobian is not None}                       # FK-only libraries (OPW) have no Jacobian
     rows = []
     for k, factor in enumerate(FACTORS):
         Q = near_manifold(robot, factor, eps, rng, n_base)

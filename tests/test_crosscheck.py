@@ -33,7 +33,8 @@ def test_crosscheck_covers_every_library_path_and_set(result):
     providers = {(r.library, r.path) for r in result.records}
     assert providers == {("pinocchio", "dh"), ("pinocchio", "urdf"),
                          ("pytorch_kinematics", "urdf/jacobian()"), ("pytorch_kinematics", "urdf/autodiff"),
-                         ("pytorch_kinematics", "exact/jacobian()"), ("pytorch_kinematics", "exact/autodiff")}
+                         ("pytorch_kinematics", "exact/jacobian()"), ("pytorch_kinematics", "exact/autodiff"),
+                         ("opw", "parameters"), ("rtb", "dh/jacobe"), ("rtb", "ets/jacobe")}
     sets = {r.sample_set for r in result.records}
     assert {"random", "wrist", "elbow(1)", "elbow(2)", "shoulder(1)", "shoulder(2)",
             "wrist+elbow(1)", "wrist+shoulder(1)"} <= sets
