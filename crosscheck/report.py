@@ -68,11 +68,72 @@ def _section4_report(result, out_dir: Path) -> Report:
 
 
 @dataclass(frozen=True)
+class AnalyticTruth:
+    """OPW's analytic IK as ground truth on the cross-check's own sample sets (crosscheck.ik_truth):
+    containment of every sampled θ' in its pose's branches, the branch label ↔ (4.1) sign
+    correspondence, and what OPW returns near the loci (facts about the peer, not verdicts)."""
+
+    containment: tuple
+    correspondence: object
+    facts: tuple
+
+    @property
+    def failures(self) -> tuple[str, ...]:
+        out = [f"opw truth {c.robot}/{c.sample_set}: {len(c.missed)} samples outside every branch, "
+               f"{len(c.mislabelled)} mislabelled" for c in self.containment if len(c.missed) or len(c.mislabelled)]
+        if not self.correspondence.ok:
+            out.append(f"opw truth {self.correspondence.robot}: branch labels do not pair one-to-one with the "
+                       f"signs of (4.1) (mismatched bits {self.correspondence.mismatched.tolist()})")
+        if not any(c.checked for c in self.containment):
+            out.append("opw truth: no sample was checked")
+        return tuple(out)
+
+
+def build_truth(robot: ri.Robot, seed: int = samples.DEFAULT_SEED) -> AnalyticTruth | None:
+    """The analytic ground truth when OPW is installed (None otherwise)."""
+    if "opw" not in lib.available():
+        return None
+    from . import ik_truth
+    sets = ik_truth.sample_sets(robot, seed=seed)
+    return AnalyticTruth(tuple(ik_truth.containment(robot, s) for s in sets), ik_truth.label_correspondence(robot, sets),
+                         ik_truth.peer_facts(robot, seed=seed))
+
+
+def render_truth(truth: AnalyticTruth | None) -> str:
+    if truth is None:
+        return "## OPW's analytic IK as ground truth\n\nNot run: py-opw-kinematics is not installed.\n\n"
+    rows = ["| sample set | n | checked (first-order) | max distance / bound | outside every branch | mislabelled |",
+            "|---|---|---|---|---|---|"]
+    rows += [f"| {c.sample_set} | {len(c.distance)} | {c.checked} | {c.ratio_max:.2g} | {len(c.missed)} | "
+             f"{len(c.mislabelled)} |" for c in truth.containment]
+    corr = truth.correspondence
+    shown = [f for f in truth.facts if f.eps in (0.0, 1e-8, 1e-4)]
+    facts = ["| set | ε [rad] | branches per pose (of 8) | poses with none | nearest branch max [rad] | "
+             "max joint error θ'1 … θ'6 of the nearest branch [rad] | pose error of the branches [mm] |",
+             "|---|---|---|---|---|---|---|"]
+    facts += [f"| {f.sample_set} | {f.eps:.0e} | {f.branches_mean:.2f} | {f.no_branch} of {f.n} | {f.nearest_max:.2g} | "
+              + " ".join(f"{x:.1g}" for x in f.joint_err_max) + f" | {f.pose_err_mm:.2g} |" for f in shown]
+    return ("## OPW's analytic IK as ground truth\n\n"
+            "For every configuration of the sets above, OPW's analytic branches of the pose T6(θ') must contain θ' "
+            "(distance wrapped per joint, within 7·CHAIN_REL/σ_min of the dimensionless ⁶J₆, checked where that "
+            "first-order bound holds; nearer a locus a joint bound means nothing and the sample is a fact about the "
+            "peer), and the branch's label (shoulder, elbow, wrist bits) must be the signs of the three factors of "
+            "(4.1): shoulder = [−l2S2 − l3S23 + λ4C23 + l1 < 0], elbow = [λ4C3 − l3S3 < 0], wrist = [S5 > 0].\n\n"
+            + "\n".join(rows) + "\n\n"
+            f"Label ↔ sign correspondence over {corr.n_branches} branches: "
+            f"{'one-to-one on all eight labels, no resolved bit mismatched' if corr.ok else 'DOES NOT HOLD'} "
+            f"(resolved bits {corr.resolved.tolist()}, mismatched {corr.mismatched.tolist()}).\n\n"
+            "What OPW returns near the loci (facts about the peer, not verdicts on ref_impl), at ε = 0, 10⁻⁸ and "
+            "10⁻⁴ rad:\n\n" + "\n".join(facts) + "\n\n")
+
+
+@dataclass(frozen=True)
 class CrosscheckReport:
     """The paper family's cross-check (IRB-1400) and the example-robot-data arms by the general method."""
 
     family: tuple[compare.CrosscheckResult, ...]
     arms: tuple[compare.CrosscheckResult, ...]
+    truth: AnalyticTruth | None = None
 
     @property
     def results(self) -> tuple[compare.CrosscheckResult, ...]:
@@ -84,7 +145,8 @@ class CrosscheckReport:
 
     @property
     def failures(self) -> tuple[str, ...]:
-        return tuple(f"crosscheck {f}" for res in self.results for f in res.failures())
+        return (tuple(f"crosscheck {f}" for res in self.results for f in res.failures())
+                + (self.truth.failures if self.truth is not None else ()))
 
 
 def build_crosscheck(seed: int = samples.DEFAULT_SEED, n_random: int | None = None) -> CrosscheckReport:
@@ -92,24 +154,32 @@ def build_crosscheck(seed: int = samples.DEFAULT_SEED, n_random: int | None = No
     family = (compare.run(ri.IRB1400, n_random=n_random, seed=seed),)
     arms = tuple(compare.run_chain(name, era.urdf_text(name), tip, n_random=n_random, seed=seed)
                  for name, tip in era.ARMS.items())
-    return CrosscheckReport(family, arms)
+    return CrosscheckReport(family, arms, build_truth(ri.IRB1400, seed))
 
 
 def render_crosscheck(result: CrosscheckReport, figure: str) -> tuple[str, str]:
     """(markdown, overall verdict) of the library cross-check; `figure` is the near-singular plot."""
     family, arms = list(result.family), list(result.arms)
-    failed = result.failures
-    verdict = f"{result.n_records - len(failed)} of {result.n_records} comparisons agree within their tolerances"
+    n_bad = sum(len(res.failures()) for res in result.results)
+    verdict = (f"{result.n_records - n_bad} of {result.n_records} comparisons agree within their tolerances"
+               + ("" if result.truth is None else
+                  f"; OPW's branches {'contain every sample' if not result.truth.failures else 'DISAGREE'}"))
+    titles = ", ".join(lib.get(n).title for n in family[0].libraries)
     env = environment_block(family[0].seed)
     rand = [r for r in family[0].records if r.sample_set == "random"]
     pk_urdf_fk = max(r.fk_pos_max_mm for r in rand if r.float32_origins)
     f64_fk = max(r.fk_pos_max_mm for r in rand if not r.float32_origins)
-    text = (GENERATED + "# Cross-check: ref_impl against Pinocchio and pytorch-kinematics\n\n"
-            "ref_impl's ⁶J₆ (closed form 3.15) and det (4.1) are compared with Pinocchio's LOCAL frame "
+    text = (GENERATED + f"# Cross-check: ref_impl against {titles}\n\n"
+            "ref_impl's ⁶J₆ (closed form 3.15) and det (4.1) are compared with every installed library of the "
+            "registry (`crosscheck.libraries`): Pinocchio's LOCAL frame "
             "Jacobian at the frame-6 origin (a model built from the DH table and one loaded from a URDF "
-            "written from the same `Robot`) and with pytorch-kinematics (its `jacobian()`, rotated from the "
+            "written from the same `Robot`); pytorch-kinematics (its `jacobian()`, rotated from the "
             "base frame into frame 6, and a true autodiff Jacobian of its FK; each on a chain parsed from that "
-            "URDF and on a chain built in float64 from its Frame/Joint classes). FK is compared first.\n\n"
+            "URDF and on a chain built in float64 from its Frame/Joint classes); the analytic OPW solver "
+            "(py-opw-kinematics; its FK from the OPW parameters mapped from the DH table — it has no Jacobian, "
+            "so only its FK is compared, and its IK is the ground truth below); Robotics Toolbox (`jacobe` of a "
+            "standard-DH `DHRobot` built from the `Robot`, in its Python DH code and its compiled ETS). "
+            "FK is compared first.\n\n"
             f"Seed {family[0].seed}; {family[0].n_random} random configurations per robot within the joint limits; "
             "near-singular sets at ε = 10⁻¹² … 10⁻¹ rad on both sides of every factor of (4.1), pairs of "
             "factors, and ε = 0.\n\n"
@@ -133,11 +203,14 @@ def render_crosscheck(result: CrosscheckReport, figure: str) -> tuple[str, str]:
             f"{compare.RESOLVED:g}× its rounding bound (— where never). Rank 6 is required where "
             "|det| / σ_max⁵ clears the rank threshold.\n\n" + render.near_singular_table(family) +
             f"\n![|det|, σ_min and entry errors against ε near each manifold](figures/{figure})\n\n"
-            "Upper row: the median |det ⁶J₆| of (4.1) and of each library's LU determinant against the distance ε "
-            "(log-log; slope 1 on a single manifold, 2 on a pair; the float32-URDF chains level off where their "
-            "displaced manifold is). Middle row: the median smallest singular value. Lower row: the largest error of a "
-            "linear-row entry of each library's Jacobian against (3.15) at each ε (flat: the entries stay as accurate "
-            "at the manifold as anywhere).\n\n" + env)
+            "Columns: the wrist (θ'5 = 0), elbow (λ4C3 − l3S3 = 0, Θ'3*) and shoulder (O4 on z0, Θ'3**) loci and "
+            "the pairs; within a column the line style marks the sample set (both zeros or roots). "
+            "Upper row: the median |det ⁶J₆| of (4.1) (grey) and of each library's LU determinant against the "
+            "distance ε (log-log; slope 1 on a single manifold, 2 on a pair; the float32-URDF chains level off where "
+            "their displaced manifold is). Middle row: the median smallest singular value. Lower row: the largest "
+            "error of a linear-row entry of each library's Jacobian against (3.15) at each ε (flat: the entries stay "
+            "as accurate at the manifold as anywhere). FK-only libraries (OPW) have no Jacobian and are not drawn.\n\n"
+            + render_truth(result.truth) + env)
     return text, verdict
 
 
@@ -185,10 +258,82 @@ def render_proofs(result) -> tuple[str, str]:
     return text, verdict
 
 
-def build_ik(robot: ri.Robot = ri.IRB1400):
-    """Section 5's scenarios for `robot` solved by every method (crosscheck.ik_scenarios)."""
+@dataclass(frozen=True)
+class IKTruthRow:
+    """One scenario solved by one method against OPW's analytic IK, via-point by via-point."""
+
+    scenario: str
+    method: str
+    solved: int                      # via-points solved
+    max_distance_rad: float          # to the nearest analytic branch (inf: OPW found none for a via-point)
+    far: int                         # solved via-points farther than `near_branch_rad` from every branch
+    label_changes: int               # via-points whose nearest branch's label differs from the start's
+    max_gripper_error_mm: float
+    within_paper_budget: bool        # gripper error ≤ the paper's 18.3·10⁻³ mm
+
+
+@dataclass(frozen=True)
+class IKReport:
+    """Section 5's scenarios solved by every method (crosscheck.ik_scenarios), and each solution
+    against OPW's analytic branches when OPW is installed."""
+
+    scenarios: object                # ik_scenarios.IKScenariosResult
+    truth: tuple[IKTruthRow, ...] | None
+
+    @property
+    def failures(self) -> tuple[str, ...]:
+        return tuple(str(f) for f in self.scenarios.failures)
+
+
+def _truth_rows(result) -> tuple[IKTruthRow, ...]:
+    from . import ik_truth
+    from .ik_scenarios import paper_gripper_bound_mm
+    from .tolerances import near_branch_rad
+    near = near_branch_rad(ri.minimal_increment())
+    rows = []
+    for r in result.records:
+        s = result.scenario(r.scenario)
+        theta = r.trajectory.theta
+        solved = ~np.isnan(theta[:, 0])
+        if not solved.any():
+            rows.append(IKTruthRow(r.scenario, r.method, 0, math.nan, 0, 0, r.max_gripper_error_mm, False))
+            continue
+        start = ik_truth.nearest_branch(result.robot, s.theta_start, ri.forward_kinematics(result.robot, s.theta_start))
+        nb = ik_truth.nearest_branch(result.robot, theta[solved], s.poses[solved])
+        changes = int(np.any(nb.label != start.label, axis=-1).sum())
+        rows.append(IKTruthRow(r.scenario, r.method, int(solved.sum()), float(np.max(nb.distance)),
+                               int((nb.distance > near).sum()), changes, r.max_gripper_error_mm,
+                               bool(r.max_gripper_error_mm <= paper_gripper_bound_mm())))
+    return tuple(rows)
+
+
+def build_ik(robot: ri.Robot = ri.IRB1400) -> IKReport:
+    """Section 5's scenarios for `robot` solved by every method, and against the analytic truth."""
     from . import ik_scenarios as sc
-    return sc.run_all(robot)
+    result = sc.run_all(robot)
+    return IKReport(result, _truth_rows(result) if "opw" in lib.available() else None)
+
+
+def render_ik_truth(report: IKReport) -> str:
+    from .tolerances import near_branch_rad
+    if report.truth is None:
+        return "## Against OPW's analytic IK\n\nNot run: py-opw-kinematics is not installed.\n\n"
+    rows = ["| scenario | method | solved via-points | max distance to the nearest OPW branch [rad] | "
+            f"farther than {near_branch_rad(ri.minimal_increment()):.2g} rad | branch label changes | "
+            "gripper error [mm] | within the paper's 18.3·10⁻³ mm |", "|---|---|---|---|---|---|---|---|"]
+    rows += [f"| {t.scenario} | {t.method} | {t.solved} | {t.max_distance_rad:.2g} | {t.far} | {t.label_changes} | "
+             f"{t.max_gripper_error_mm:.2g} | {('yes' if t.within_paper_budget else 'no') if t.solved else '—'} |"
+             for t in report.truth]
+    far_guarded = [t for t in report.truth if t.method == "guarded" and t.far]
+    return ("## Against OPW's analytic IK\n\n"
+            "Each solved via-point of every method against the nearest of OPW's analytic branches of its required "
+            "pose (joint distance wrapped per joint); the label of that branch (shoulder, elbow, wrist bits) against "
+            "the label at the LIN's start (a LIN through a locus changes it by design); the gripper error against the "
+            f"paper's budget. Via-points farther than 2Δθ'min from every branch are counted: "
+            + (", ".join(f"{t.scenario} ({t.far} via-points, up to {t.max_distance_rad:.2g} rad)" for t in far_guarded)
+               + " for the guarded iteration: there its solution reaches the pose within the guards' bound but lies "
+                 "that far from the analytic solution in joint space." if far_guarded else
+               "none for the guarded iteration.") + "\n\n" + "\n".join(rows) + "\n\n")
 
 
 def _ik_findings(result) -> str:
@@ -220,10 +365,11 @@ def _ik_findings(result) -> str:
     return text
 
 
-def render_ik(result, figure: str) -> tuple[str, str]:
+def render_ik(report: IKReport, figure: str) -> tuple[str, str]:
     """(markdown, overall verdict) of Section 5's guarded iteration against the baselines."""
     from . import ik_scenarios as sc
     from ref_impl import ik
+    result = report.scenarios
     singular = result.singular()
     plain_fail = [r for r in result.singular("plain") if not r.success]
     verdict = (f"guarded iteration passes {'all' if result.ok else 'NOT all'} {len(singular)} singular LINs, "
@@ -250,6 +396,7 @@ def render_ik(result, figure: str) -> tuple[str, str]:
             f"{ik.DEFAULTS['sv_rtol']:g}·σ_max.\n\n"
             + _ik_findings(result) + "\n\n"
             + sc.render_markdown(result) + f"\n![joint trajectories of the guarded solution](figures/{figure})\n\n"
+            + render_ik_truth(report)
             + environment_block(sc.SCENARIO_SEED))
     return text, verdict
 
@@ -258,9 +405,9 @@ def _ik_report(result, out_dir: Path) -> Report:
     from . import figures
     from . import ik_scenarios as sc
     K = sc.ScenarioKind
-    paths = result.trajectories([K.HOME, K.FROM, K.THROUGH, K.BESIDE])
-    fig = figures.joint_trajectories(paths, out_dir / "figures" / f"ik_joint_trajectories_{result.robot.name}.png")
-    return Report("ik.md", *render_ik(result, fig), tuple(str(f) for f in result.failures))
+    paths = result.scenarios.trajectories([K.HOME, K.FROM, K.THROUGH, K.BESIDE])
+    fig = figures.joint_trajectories(paths, out_dir / "figures" / f"ik_joint_trajectories_{result.scenarios.robot.name}.png")
+    return Report("ik.md", *render_ik(result, fig), result.failures)
 
 
 def render_accuracy(result, figure: str) -> tuple[str, str]:

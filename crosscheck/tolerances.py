@@ -90,3 +90,11 @@ def vendor_flange_bounds(robot) -> Bounds:
     p_tool = float(np.linalg.norm(np.asarray(robot.tool)[:3, 3]))
     return Bounds(2 * fk_atol_mm(robot), 2 * FK_ROT_ATOL, 2 * jac + 2 * jac[3:4] * p_tool,
                   "vendor chain vs base·T6·tool: 2× the float64 chain bound, plus the adjoint's cross product")
+
+
+def near_branch_rad(delta_min: float) -> float:
+    """How far [rad, per joint] a Section 5 solution may lie from the nearest analytic branch and
+    still be "that branch": the guards move θ'₃ and θ'₅ by at most Δθ'min each off the exact
+    solution, and a converged via-point is within tol of it (≪ Δθ'min): 2·Δθ'min leaves a ×2 margin.
+    Farther solutions are reported (they are judged by the pose they reach, not by this)."""
+    return 2 * delta_min
