@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 
 from .kinematics import link_matrices, suffix_products
-from .robot import N_JOINTS, Robot, as_joint_array, require_robot
+from .robot import N_JOINTS, Robot, as_joint_array, as_real_array, check_rigid, check_unit_vectors, require_robot
 
 
 #: Samples per chunk of the closed form: the ~40 temporaries of a chunk (8 bytes each) stay
@@ -92,15 +92,19 @@ def _closed_form_into(robot: Robot, q: np.ndarray, J: np.ndarray) -> None:
 def jacobian_from_links(A: np.ndarray, axes: Any = None) -> np.ndarray:
     """⁶J₆ of any chain of revolute joints by the general method (3.12)–(3.14).
 
-    A : (..., n, 4, 4) link matrices; joint i turns frame i about the unit axis uᵢ of frame i−1.
-    axes : (n, 3) or (..., n, 3) axes uᵢ in frame i−1; None means z (the DH case of the paper).
+    A : (..., n, 4, 4) link matrices, n ≥ 1, each a rigid transform (real, finite, last row
+    [0, 0, 0, 1], rotation orthonormal within `RIGID_ATOL` with det +1); joint i turns frame i
+    about the unit axis uᵢ of frame i−1.
+    axes : (n, 3) or (..., n, 3) real axes uᵢ in frame i−1 of length 1 within `RIGID_ATOL` (a zero or
+    unnormalised axis raises ValueError; it is not normalised here); None means z (the paper's DH case).
     Column i with ⁱ⁻¹T₆ = [a b c d; 0 1]: linear rows (a, b, c)·(uᵢ × d), angular rows (a, b, c)·uᵢ.
     For u = z this is (3.12): −a_x d_y + a_y d_x, … and (3.13): a_z, b_z, c_z.
     Returns (..., 6, n).
     """
-    A = np.asarray(A, dtype=np.float64)
-    if A.ndim < 3 or A.shape[-2:] != (4, 4):
-        raise ValueError(f"A must have shape (..., n, 4, 4), got {A.shape}")
+    A = as_real_array(A, "A", "link matrices, mm")
+    if A.ndim < 3 or A.shape[-2:] != (4, 4) or A.shape[-3] == 0:
+        raise ValueError(f"A must have shape (..., n, 4, 4) with n ≥ 1, got {A.shape}")
+    check_rigid(A, "A")
     T = suffix_products(A)                   # (..., n, 4, 4): entry i-1 is ⁱ⁻¹Tₙ
     R = T[..., :3, :3]                       # columns a, b, c
     d = T[..., :3, 3]
@@ -109,10 +113,14 @@ def jacobian_from_links(A: np.ndarray, axes: Any = None) -> np.ndarray:
         v = np.einsum("...kr,...k->...r", R, u_cross_d)
         omega = R[..., 2, :]                 # (a_z, b_z, c_z)
     else:
-        u = np.asarray(axes, dtype=np.float64)
-        if u.shape[-2:] != (A.shape[-3], 3):
+        u = as_real_array(axes, "axes", "unit vectors")
+        if u.ndim < 2 or u.shape[-2:] != (A.shape[-3], 3):
             raise ValueError(f"axes must have shape (..., {A.shape[-3]}, 3), got {u.shape}")
-        u = np.broadcast_to(u, d.shape)
+        check_unit_vectors(u, "axes")
+        try:
+            u = np.broadcast_to(u, d.shape)
+        except ValueError as exc:
+            raise ValueError(f"axes {u.shape} must broadcast to the links' batch {d.shape}") from exc
         v = np.einsum("...kr,...k->...r", R, np.cross(u, d))
         omega = np.einsum("...kr,...k->...r", R, u)
     return np.concatenate([np.swapaxes(v, -1, -2), np.swapaxes(omega, -1, -2)], axis=-2)
@@ -120,6 +128,7 @@ def jacobian_from_links(A: np.ndarray, axes: Any = None) -> np.ndarray:
 
 def jacobian_general(robot: Robot, q: Any) -> np.ndarray:
     """⁶J₆ by the general method (3.12)–(3.14) from the Aᵢ of (2.1a).  q (..., 6) → (..., 6, 6)."""
+    require_robot(robot, "jacobian_general (3.12)–(3.14)")
     return jacobian_from_links(link_matrices(robot, q))
 
 
@@ -130,6 +139,7 @@ def gripper_to_flange_differentials(robot: Robot, d7: Any) -> np.ndarray:
     same order for frame 6:  ⁶dx₆ = ⁷dx₇ − λ₇ ⁷dφ₇ᵧ,  ⁶dy₆ = ⁷dy₇ + λ₇ ⁷dφ₇ₓ,  ⁶dz₆ = ⁷dz₇,
     ⁶dφ₆ = ⁷dφ₇.  The printed ⁶dz₆ = ⁷dx₇ is a misprint: row 3 of E ⁷Δ₇ E⁻¹ is ⁷dz₇.
     """
+    require_robot(robot, "gripper_to_flange_differentials (3.1)–(3.2)")
     d7 = as_joint_array(d7, "d7", unit="mm, mm, mm, rad, rad, rad")
     d6 = d7.copy()
     d6[..., 0] = d7[..., 0] - robot.lambda7 * d7[..., 4]

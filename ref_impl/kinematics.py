@@ -9,17 +9,33 @@ from typing import Any
 
 import numpy as np
 
-from .robot import N_JOINTS, Robot, as_joint_array, require_robot
+from .robot import N_JOINTS, Robot, as_joint_array, as_real_array, check_unit_vectors, require_robot
+
+
+def _broadcast(names: tuple[str, ...], arrays: list[np.ndarray]) -> list[np.ndarray]:
+    try:
+        return list(np.broadcast_arrays(*arrays))
+    except ValueError as exc:
+        shapes = ", ".join(f"{n} {a.shape}" for n, a in zip(names, arrays))
+        raise ValueError(f"{', '.join(names)} must broadcast together, got {shapes}") from exc
 
 
 def dh_transform(theta: Any, d: Any, a: Any, cos_alpha: Any, sin_alpha: Any) -> np.ndarray:
     """Standard DH link matrix Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α), the form of (2.1a).
 
     All arguments broadcast; θ [rad], d and a [mm], cos α and sin α given separately so that the
-    paper's right angles stay exact.  Returns (..., 4, 4).
+    paper's right angles stay exact (cos²α + sin²α = 1 within `RIGID_ATOL`).  Returns (..., 4, 4).
     """
-    theta, d, a, ca, sa = np.broadcast_arrays(*(np.asarray(x, dtype=np.float64)
-                                                 for x in (theta, d, a, cos_alpha, sin_alpha)))
+    from .tolerances import RIGID_ATOL
+    names = ("theta", "d", "a", "cos_alpha", "sin_alpha")
+    units = ("rad", "mm", "mm", "1", "1")
+    theta, d, a, ca, sa = _broadcast(names, [as_real_array(x, n, u) for x, n, u in
+                                             zip((theta, d, a, cos_alpha, sin_alpha), names, units)])
+    off = np.abs(ca * ca + sa * sa - 1.0) > RIGID_ATOL
+    if np.any(off):
+        idx = tuple(int(i) for i in np.argwhere(off)[0])
+        raise ValueError(f"cos_alpha and sin_alpha must be the cosine and sine of one angle "
+                         f"(cos² + sin² = 1 within RIGID_ATOL), got {ca[idx]!r}, {sa[idx]!r} at index {idx}")
     C, S = np.cos(theta), np.sin(theta)
     A = np.zeros(theta.shape + (4, 4))
     A[..., 0, 0], A[..., 0, 1], A[..., 0, 2], A[..., 0, 3] = C, -S * ca, S * sa, a * C
@@ -32,10 +48,19 @@ def dh_transform(theta: Any, d: Any, a: Any, cos_alpha: Any, sin_alpha: Any) -> 
 def axis_angle_matrix(axes: Any, theta: Any) -> np.ndarray:
     """Rotation by θ about unit axes u (Rodrigues), as homogeneous matrices.
 
-    axes : (..., 3) unit vectors; theta : (...) [rad], broadcast together.  Returns (..., 4, 4).
+    axes : (..., 3) unit vectors (|u| = 1 within `RIGID_ATOL`; not normalised here);
+    theta : (...) [rad], broadcast together.  Returns (..., 4, 4).
     """
-    u = np.asarray(axes, dtype=np.float64)
-    theta = np.asarray(theta, dtype=np.float64)
+    u = as_real_array(axes, "axes", "unit vectors")
+    if u.ndim == 0 or u.shape[-1] != 3:
+        raise ValueError(f"axes must have shape (..., 3), got {u.shape}")
+    check_unit_vectors(u, "axes")
+    theta = as_real_array(theta, "theta", "rad")
+    try:
+        np.broadcast_shapes(u.shape[:-1], theta.shape)
+    except ValueError as exc:
+        raise ValueError(f"axes (..., 3) and theta (...) must broadcast together, got axes {u.shape}, "
+                         f"theta {theta.shape}") from exc
     K = np.zeros(u.shape[:-1] + (3, 3))
     K[..., 0, 1], K[..., 0, 2], K[..., 1, 2] = -u[..., 2], u[..., 1], -u[..., 0]
     K = K - np.swapaxes(K, -1, -2)
@@ -52,7 +77,12 @@ def link_matrices(robot: Robot, q: Any) -> np.ndarray:
 
     q : (..., 6) θ' [rad].  Returns (..., 6, 4, 4); translations in mm.
     """
-    require_robot(robot, "link_matrices (2.1a)")
+    return _links(robot, q, "link_matrices (2.1a)")
+
+
+def _links(robot: Robot, q: Any, what: str) -> np.ndarray:
+    """A₁ … A₆ (2.1a) for the public function `what` (named in a TypeError for a non-Robot)."""
+    require_robot(robot, what)
     q = as_joint_array(q)
     S, C = np.sin(q), np.cos(q)
     A = np.zeros(q.shape[:-1] + (N_JOINTS, 4, 4))
@@ -86,6 +116,7 @@ def link_matrices(robot: Robot, q: Any) -> np.ndarray:
 
 def link_matrices_from_dh(robot: Robot, q: Any) -> np.ndarray:
     """A₁ … A₆ from the DH table of Fig. 2 through the generic `dh_transform` (..., 6, 4, 4)."""
+    require_robot(robot, "link_matrices_from_dh (2.1a)")
     q = as_joint_array(q)
     t = robot.dh_table()
     return dh_transform(q + t["theta_offset"], t["d"], t["a"], t["cos_alpha"], t["sin_alpha"])
@@ -93,6 +124,7 @@ def link_matrices_from_dh(robot: Robot, q: Any) -> np.ndarray:
 
 def gripper_matrix(robot: Robot) -> np.ndarray:
     """E of Eq. (2.1b): frame 7 (gripper) in frame 6, a translation λ₇ along z₆.  (4, 4) [mm]."""
+    require_robot(robot, "gripper_matrix (2.1b)")
     E = np.eye(4)
     E[2, 3] = robot.lambda7
     return E
@@ -113,11 +145,15 @@ def suffix_products(A: np.ndarray) -> np.ndarray:
 
 def partial_chain(robot: Robot, q: Any, i: int) -> np.ndarray:
     """ⁱ⁻¹T₆ = Aᵢ Aᵢ₊₁ ⋯ A₆, Eq. (2.2a), 1 ≤ i ≤ 6.  q (..., 6) [rad] → (..., 4, 4) [mm]."""
-    if isinstance(i, bool) or not isinstance(i, (int, np.integer)):
+    if isinstance(i, (bool, np.bool_)) or not isinstance(i, (int, np.integer)):
         raise TypeError(f"i must be an int in 1..6, got {type(i).__name__} {i!r}")
     if not 1 <= i <= N_JOINTS:
         raise ValueError(f"i must be in 1..6 (the chain ⁱ⁻¹T₆), got {i}")
-    A = link_matrices(robot, q)
+    return _chain(robot, q, int(i), "partial_chain (2.2a)")
+
+
+def _chain(robot: Robot, q: Any, i: int, what: str) -> np.ndarray:
+    A = _links(robot, q, what)
     T = A[..., N_JOINTS - 1, :, :]
     for j in range(N_JOINTS - 2, i - 2, -1):
         T = A[..., j, :, :] @ T
@@ -126,17 +162,17 @@ def partial_chain(robot: Robot, q: Any, i: int) -> np.ndarray:
 
 def forward_kinematics(robot: Robot, q: Any) -> np.ndarray:
     """T₆ = A₁ ⋯ A₆ (2.2a with i = 1): frame 6 in the base frame 0.  (..., 6) → (..., 4, 4) [mm]."""
-    return partial_chain(robot, q, 1)
+    return _chain(robot, q, 1, "forward_kinematics (2.2a)")
 
 
 def gripper_pose(robot: Robot, q: Any) -> np.ndarray:
     """X = T₆ E: the gripper frame 7 in the base frame.  (..., 6) [rad] → (..., 4, 4) [mm]."""
-    return forward_kinematics(robot, q) @ gripper_matrix(robot)
+    return _chain(robot, q, 1, "gripper_pose (2.2a), (2.1b)") @ gripper_matrix(robot)
 
 
 def forward_kinematics_closed_form(robot: Robot, q: Any) -> np.ndarray:
     """T₆ as printed in Eq. (2.2b), entry by entry.  (..., 6) [rad] → (..., 4, 4) [mm]."""
-    require_robot(robot, "T6 (2.2b)")
+    require_robot(robot, "forward_kinematics_closed_form (2.2b)")
     q = as_joint_array(q)
     S1, S2, S4, S5, S6 = (np.sin(q[..., k]) for k in (0, 1, 3, 4, 5))
     C1, C2, C4, C5, C6 = (np.cos(q[..., k]) for k in (0, 1, 3, 4, 5))

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import numbers
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -24,27 +25,99 @@ DH_THETA_OFFSET = (0.0, math.pi / 2, 0.0, 0.0, 0.0, 0.0)
 _NO_LIMITS = tuple((-math.pi, math.pi) for _ in range(N_JOINTS))
 
 
-def _finite_real(name: str, value: Any) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise TypeError(f"{name} must be a real number [mm], got {type(value).__name__} {value!r}")
+def _finite_real(name: str, value: Any, unit: str = "mm") -> float:
+    """A real scalar (int, float or numpy scalar; not bool) as a finite float, else TypeError/ValueError."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a real number [{unit}], got {type(value).__name__} {value!r}")
     value = float(value)
     if not math.isfinite(value):
-        raise ValueError(f"{name} must be finite [mm], got {value}")
+        raise ValueError(f"{name} must be finite [{unit}], got {value}")
     return value
 
 
+def as_real_array(x: Any, name: str, unit: str) -> np.ndarray:
+    """float64 array of the real, finite x, else TypeError (not numeric: str, bool, complex, object,
+    ragged) or ValueError (NaN or ±inf, with the index of the first), naming the argument."""
+    if isinstance(x, np.ndarray) and x.dtype.kind in "fiu":
+        arr = x.astype(np.float64, copy=False)
+    else:
+        try:
+            arr = np.asarray(x)
+        except (TypeError, ValueError) as exc:
+            raise TypeError(f"{name} must be a real array [{unit}], got {x!r}") from exc
+        if arr.dtype.kind not in "fiu":
+            raise TypeError(f"{name} must be a real array [{unit}], got dtype {arr.dtype} ({type(x).__name__})")
+        arr = arr.astype(np.float64)
+    if not np.all(np.isfinite(arr)):
+        idx = tuple(int(i) for i in np.argwhere(~np.isfinite(arr))[0])
+        raise ValueError(f"{name} must be finite [{unit}], got {arr[idx]} at index {idx}")
+    return arr
+
+
+def _at(idx: tuple[int, ...]) -> str:
+    return f" at index {idx}" if idx else ""
+
+
+def check_rigid(T: np.ndarray, name: str) -> np.ndarray:
+    """Return T (..., 4, 4) if every matrix is a rigid transform, else raise ValueError naming `name`
+    and the index of the first that is not: last row exactly [0, 0, 0, 1], rotation block R
+    orthonormal within `RIGID_ATOL` (max |RᵀR − I|) and det R = +1 (not a mirror)."""
+    from .tolerances import RIGID_ATOL            # tolerances imports this module
+    bad = np.any(T[..., 3, :] != np.array([0.0, 0.0, 0.0, 1.0]), axis=-1)
+    if np.any(bad):
+        idx = tuple(int(i) for i in np.argwhere(bad)[0])
+        raise ValueError(f"{name} must have last row [0, 0, 0, 1]{_at(idx)}, got {T[idx][3].tolist()}")
+    R = T[..., :3, :3]
+    defect = np.abs(np.swapaxes(R, -1, -2) @ R - np.eye(3)).max(axis=(-2, -1))
+    bad = defect > RIGID_ATOL
+    if np.any(bad):
+        idx = tuple(int(i) for i in np.argwhere(bad)[0])
+        raise ValueError(f"{name} must be a rigid transform: its rotation block{_at(idx)} is not orthonormal, "
+                         f"max |RᵀR − I| = {defect[idx]:.3g} > RIGID_ATOL = {RIGID_ATOL:.3g} (scaled, skewed, "
+                         "or rounded to a few digits?)")
+    det = np.einsum("...i,...i->...", R[..., 0], np.cross(R[..., 1], R[..., 2]))
+    bad = det < 0
+    if np.any(bad):
+        idx = tuple(int(i) for i in np.argwhere(bad)[0])
+        raise ValueError(f"{name} must be a rigid transform: its rotation block{_at(idx)} is a mirror "
+                         f"(det R = {det[idx]:.6g}), not a rotation (det +1)")
+    return T
+
+
+def check_unit_vectors(u: np.ndarray, name: str) -> np.ndarray:
+    """Return u (..., 3) if every vector has length 1 within `RIGID_ATOL`, else ValueError naming
+    `name` and the index of the first (a zero or unnormalised axis is refused, not normalised)."""
+    from .tolerances import RIGID_ATOL
+    norm = np.linalg.norm(u, axis=-1)
+    bad = np.abs(norm - 1.0) > RIGID_ATOL
+    if np.any(bad):
+        idx = tuple(int(i) for i in np.argwhere(bad)[0])
+        raise ValueError(f"{name} must be unit vectors (| |u| − 1 | ≤ RIGID_ATOL = {RIGID_ATOL:.3g}), got "
+                         f"|u| = {norm[idx]:.17g}{_at(idx)}; normalise it yourself if that is what you meant")
+    return u
+
+
 def _matrix4(name: str, value: Any) -> tuple[tuple[float, ...], ...]:
-    try:
-        m = np.asarray(value, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"{name} must be a 4x4 real homogeneous matrix, got {value!r}") from exc
+    """A rigid 4x4 homogeneous matrix [mm] as a tuple of tuples, see `check_rigid`."""
+    m = as_real_array(value, name, "4x4 homogeneous matrix, mm")
     if m.shape != (4, 4):
         raise ValueError(f"{name} must have shape (4, 4), got {m.shape}")
-    if not np.all(np.isfinite(m)):
-        raise ValueError(f"{name} must be finite, got {m.tolist()}")
-    if not np.array_equal(m[3], [0.0, 0.0, 0.0, 1.0]):
-        raise ValueError(f"{name} must have last row [0, 0, 0, 1], got {m[3].tolist()}")
+    check_rigid(m, name)
     return tuple(tuple(float(x) for x in row) for row in m)
+
+
+def _angles(name: str, value: Any, shape: tuple[int, ...]) -> np.ndarray:
+    """Finite angles [rad] of the given shape within ±LIMIT_BOUND_RAD, with a hint about degrees."""
+    from .tolerances import LIMIT_BOUND_RAD
+    arr = as_real_array(value, name, "rad")
+    if arr.shape != shape:
+        raise ValueError(f"{name} must have shape {shape} [rad], got {arr.shape}")
+    big = np.abs(arr) > LIMIT_BOUND_RAD
+    if np.any(big):
+        idx = tuple(int(i) for i in np.argwhere(big)[0])
+        raise ValueError(f"{name}: {arr[idx]:.6g} at index {idx} is beyond ±4π = ±{LIMIT_BOUND_RAD:.6g} rad "
+                         "(LIMIT_BOUND_RAD): angles are in rad; were they given in degrees? (use math.radians)")
+    return arr
 
 
 @dataclass(frozen=True)
@@ -87,28 +160,33 @@ class Robot:
     source: str = ""
 
     def __post_init__(self) -> None:
+        from .tolerances import REACH_MAX_MM, REACH_MIN_MM
+        for name in ("name", "source"):
+            if not isinstance(getattr(self, name), str):
+                raise TypeError(f"{name} must be a str, got {type(getattr(self, name)).__name__} {getattr(self, name)!r}")
         for name in ("l1", "l2", "l3", "lambda1", "lambda4", "lambda6", "lambda7"):
             object.__setattr__(self, name, _finite_real(name, getattr(self, name)))
-        try:
-            lim = np.asarray(self.limits, dtype=np.float64)
-        except (TypeError, ValueError) as exc:
-            raise TypeError(f"limits must be a (6, 2) array of θ' limits [rad], got {self.limits!r}") from exc
-        if lim.shape != (N_JOINTS, 2):
-            raise ValueError(f"limits must have shape (6, 2) [rad], got {lim.shape}")
-        if not np.all(np.isfinite(lim)):
-            raise ValueError(f"limits must be finite [rad], got {lim.tolist()}")
+        reach = self.reach_mm
+        if reach == 0.0:
+            raise ValueError("l1, l2, l3, lambda1, lambda4, lambda6, lambda7 are all zero (reach 0 mm): the arm has "
+                             "no extent, and the dimensionless Jacobian (jacobian_rank) divides by the reach")
+        if not REACH_MIN_MM <= reach <= REACH_MAX_MM:
+            raise ValueError(f"the lengths l1 … lambda7 must sum to a reach Σ|length| in [{REACH_MIN_MM:g}, "
+                             f"{REACH_MAX_MM:g}] mm (REACH_MIN_MM, REACH_MAX_MM: float64 range), got {reach:.6g} mm")
+        lim = _angles("limits", self.limits, (N_JOINTS, 2))
         bad = np.flatnonzero(lim[:, 0] > lim[:, 1])
         if bad.size:
             i = int(bad[0])
             raise ValueError(f"limits of θ'{i + 1} have lower {lim[i, 0]} > upper {lim[i, 1]} [rad]")
         object.__setattr__(self, "limits", tuple((float(a), float(b)) for a, b in lim))
-        for name in ("joint_signs", "joint_offsets"):
-            v = np.asarray(getattr(self, name), dtype=np.float64)
-            if v.shape != (N_JOINTS,) or not np.all(np.isfinite(v)):
-                raise ValueError(f"{name} must be 6 finite numbers, got {getattr(self, name)!r}")
-            object.__setattr__(self, name, tuple(float(x) for x in v))
-        if not all(s in (-1.0, 1.0) for s in self.joint_signs):
-            raise ValueError(f"joint_signs must each be +1 or -1, got {self.joint_signs}")
+        signs = as_real_array(self.joint_signs, "joint_signs", "±1")
+        if signs.shape != (N_JOINTS,):
+            raise ValueError(f"joint_signs must be 6 numbers, got shape {signs.shape}")
+        if not np.all(np.isin(signs, (-1.0, 1.0))):
+            raise ValueError(f"joint_signs must each be +1 or -1, got {tuple(signs.tolist())}")
+        object.__setattr__(self, "joint_signs", tuple(float(x) for x in signs))
+        offsets = _angles("joint_offsets", self.joint_offsets, (N_JOINTS,))
+        object.__setattr__(self, "joint_offsets", tuple(float(x) for x in offsets))
         object.__setattr__(self, "base", _matrix4("base", self.base))
         object.__setattr__(self, "tool", _matrix4("tool", self.tool))
 
@@ -160,11 +238,12 @@ IRB1400 = Robot(
 
 
 def require_robot(robot: Any, what: str) -> Robot:
-    """The closed forms hold for the paper's family only: a `Robot`.  Anything else (a general
-    chain, a UR arm read from a URDF) raises TypeError pointing to the general method."""
+    """The closed forms hold for the paper's family only: a `Robot`.  Anything else (None, a general
+    chain, a UR arm read from a URDF) raises TypeError naming `what`, the function called, and
+    pointing to the general method."""
     if not isinstance(robot, Robot):
-        raise TypeError(f"{what} is the paper's closed form for its 6R family (a Robot); got "
-                        f"{type(robot).__name__}: use the general method (jacobian_from_links) instead")
+        raise TypeError(f"{what}: robot must be a Robot (the paper's 6R family, Fig. 2), got "
+                        f"{type(robot).__name__}; for any other chain use the general method (jacobian_from_links)")
     return robot
 
 
@@ -194,6 +273,7 @@ def as_joint_array(q: Any, name: str = "q", unit: str = "rad") -> np.ndarray:
 
 def within_limits(robot: Robot, q: Any) -> np.ndarray:
     """(...) bool: every θ'ᵢ of q (..., 6) [rad] inside the robot's limits (inclusive)."""
+    require_robot(robot, "within_limits")
     q = as_joint_array(q)
     lim = robot.limits_array
     return np.all((q >= lim[:, 0]) & (q <= lim[:, 1]), axis=-1)
@@ -201,6 +281,7 @@ def within_limits(robot: Robot, q: Any) -> np.ndarray:
 
 def check_within_limits(robot: Robot, q: Any, name: str = "q") -> np.ndarray:
     """Return q (..., 6) as float64 if every θ' is within the limits, else raise ValueError."""
+    require_robot(robot, "check_within_limits")
     q = as_joint_array(q, name)
     lim = robot.limits_array
     outside = (q < lim[:, 0]) | (q > lim[:, 1])

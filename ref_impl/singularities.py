@@ -6,13 +6,14 @@ from __future__ import annotations
 
 import functools
 import math
+import numbers
 from decimal import Decimal, localcontext
 from typing import Any
 
 import numpy as np
 
 from .jacobian import jacobian
-from .robot import Robot, as_joint_array, require_robot
+from .robot import Robot, _finite_real, as_joint_array, as_real_array, require_robot
 from .tolerances import RANK_RTOL
 
 #: Index of each factor of (4.1) in the arrays returned below.
@@ -31,7 +32,7 @@ def singular_factors(robot: Robot, q: Any) -> np.ndarray:
 
     q : (..., 6) θ' [rad].  Returns (..., 3).  det ⁶J₆ = −l₂ · product of the three.
     """
-    require_robot(robot, "det (4.1)")
+    require_robot(robot, "singular_factors (4.1)")
     q = as_joint_array(q)
     S2, S3, C3, S5 = np.sin(q[..., 1]), np.sin(q[..., 2]), np.cos(q[..., 2]), np.sin(q[..., 4])
     S23, C23 = np.sin(q[..., 1] + q[..., 2]), np.cos(q[..., 1] + q[..., 2])
@@ -46,6 +47,7 @@ def jacobian_det_printed(robot: Robot, q: Any) -> np.ndarray:
     q : (..., 6) θ' [rad].  Returns (...) [mm³].  Near Θ'₃* the printed λ₄C₃ − l₃S₃ cancels
     (relative error ≈ u/ε at distance ε); `jacobian_det` avoids that.
     """
+    require_robot(robot, "jacobian_det_printed (4.1)")
     f = singular_factors(robot, q)
     return -robot.l2 * f[..., WRIST] * f[..., ELBOW] * f[..., SHOULDER]
 
@@ -58,7 +60,7 @@ def jacobian_det(robot: Robot, q: Any) -> np.ndarray:
 
     q : (..., 6) θ' [rad].  Returns (...) [mm³].
     """
-    require_robot(robot, "det (4.1)")
+    require_robot(robot, "jacobian_det (4.1)")
     q = as_joint_array(q)
     if robot.lambda4 == 0 and robot.l3 == 0:                # λ₄C₃ − l₃S₃ ≡ 0: det ≡ 0
         return np.zeros(q.shape[:-1])
@@ -125,6 +127,7 @@ def _elbow_zeros_decimal(robot: Robot) -> tuple[Decimal, Decimal]:
 
 def theta3_star_dd(robot: Robot) -> tuple[float, float]:
     """Θ'₃* (the printed branch) as an unevaluated sum hi + lo of two doubles [rad]."""
+    require_robot(robot, "theta3_star_dd (4.2)")
     return _decimal_to_dd(_elbow_zeros_decimal(robot)[1])
 
 
@@ -134,9 +137,12 @@ _PI_HI, _PI_LO = math.pi, 1.2246467991473532e-16
 
 def elbow_distance(robot: Robot, theta3: Any) -> np.ndarray:
     """(λ₄C₃ − l₃S₃)/R = −sin(θ'₃ − Z), Z = atan2(λ₄, l₃), evaluated from the nearest zero Z + kπ
-    held in double-double, so accurate to a few u relative at every distance [dimensionless]."""
+    held in double-double, so accurate to a few u relative at every distance [dimensionless].
+    theta3 : real array (any shape) [rad]."""
+    require_robot(robot, "elbow_distance (4.1)")
+    theta3 = as_real_array(theta3, "theta3", "rad")
     hi, lo = _decimal_to_dd(_elbow_zeros_decimal(robot)[0])
-    t = np.asarray(theta3, dtype=np.float64) - hi           # exact near the zero (Sterbenz)
+    t = theta3 - hi           # exact near the zero (Sterbenz)
     k = np.round(t / _PI_HI)
     t = (t - k * _PI_HI) - (lo + k * _PI_LO)                # k ∈ {−2 … 2}: k·π_hi is exact
     return -np.where(np.mod(k, 2) == 0, 1.0, -1.0) * np.sin(t)
@@ -147,18 +153,21 @@ def singular_theta3_star(robot: Robot) -> float:
 
     λ₄C₃ − l₃S₃ has period π in θ'₃: Θ'₃* − π (or + π) is a zero too, see `theta3_star_roots`.
     """
+    require_robot(robot, "singular_theta3_star (4.2)")
     return theta3_star_dd(robot)[0]
 
 
 def theta3_star_roots(robot: Robot) -> np.ndarray:
     """Both zeros of λ₄C₃ − l₃S₃ in (−π, π]: [Θ'₃*, the other one] [rad], shape (2,)."""
+    require_robot(robot, "theta3_star_roots (4.2)")
     t = singular_theta3_star(robot)
     return np.array([t, t - math.pi if t > 0 else t + math.pi])
 
 
 def theta3_double_star_discriminant(robot: Robot, theta2: Any) -> np.ndarray:
     """l₃² + λ₄² − (l₂S₂ − l₁)² of (4.2) [mm²]: Θ'₃** exist (real) where it is ≥ 0.  Shape of θ'₂."""
-    theta2 = np.asarray(theta2, dtype=np.float64)
+    require_robot(robot, "theta3_double_star_discriminant (4.2)")
+    theta2 = as_real_array(theta2, "theta2", "rad")
     K = robot.l2 * np.sin(theta2) - robot.l1
     return robot.l3 ** 2 + robot.lambda4 ** 2 - K ** 2
 
@@ -172,11 +181,8 @@ def singular_theta3_double_star(robot: Robot, theta2: Any) -> np.ndarray:
     (l₂S₂ − l₁ − λ₄)/(−l₃ ∓ √…) is used.  Where the discriminant is negative no real root exists and
     the entry is NaN (see `theta3_double_star_discriminant`); nothing is clamped.
     """
-    if isinstance(theta2, (str, bytes)) or np.asarray(theta2).dtype.kind not in "fiu":
-        raise TypeError(f"theta2 must be real [rad], got {theta2!r}")
-    theta2 = np.asarray(theta2, dtype=np.float64)
-    if not np.all(np.isfinite(theta2)):
-        raise ValueError(f"theta2 must be finite [rad], got {theta2}")
+    require_robot(robot, "singular_theta3_double_star (4.2)")
+    theta2 = as_real_array(theta2, "theta2", "rad")
     _forearm_radius(robot)                           # rejects λ₄ = l₃ = 0
     l3, lam4 = robot.l3, robot.lambda4
     K = robot.l2 * np.sin(theta2) - robot.l1
@@ -200,6 +206,7 @@ def singular_distances(robot: Robot, q: Any) -> np.ndarray:
     by `elbow_distance`, accurate to a few u); the third, the printed shoulder factor over R, is a
     lower bound on the angular distance in θ'₃ to Θ'₃** (|∂r/∂θ'₃| ≤ R).
     """
+    require_robot(robot, "singular_distances (4.1)")
     q = as_joint_array(q)
     R = _forearm_radius(robot)
     f = singular_factors(robot, q)
@@ -207,65 +214,117 @@ def singular_distances(robot: Robot, q: Any) -> np.ndarray:
 
 
 def vanishing_factors(robot: Robot, q: Any, tol: float) -> np.ndarray:
-    """(..., 3) bool: which factors of (4.1) vanish at q, |`singular_distances`| ≤ tol [rad]."""
-    if not (isinstance(tol, (int, float)) and math.isfinite(tol) and tol >= 0):
-        raise ValueError(f"tol must be a finite number ≥ 0 [rad], got {tol!r}")
+    """(..., 3) bool: which factors of (4.1) vanish at q, |`singular_distances`| ≤ tol [rad].
+
+    tol : a real number (int, float, numpy scalar; not bool), finite and ≥ 0 [rad]."""
+    require_robot(robot, "vanishing_factors (4.1)")
+    tol = _finite_real("tol", tol, "rad")
+    if tol < 0:
+        raise ValueError(f"tol must be ≥ 0 [rad], got {tol}")
     return np.abs(singular_distances(robot, q)) <= tol
 
 
 def _shifts_within(angles: np.ndarray, lower: float, upper: float) -> np.ndarray:
-    """Any of angle + 2πk (k = −1, 0, 1) in [lower, upper], elementwise."""
-    shifted = angles[..., None] + 2 * np.pi * np.array([-1.0, 0.0, 1.0])
-    return np.any((shifted >= lower) & (shifted <= upper), axis=-1)
+    """Any of angle + 2πk (k integer) in [lower, upper], elementwise (NaN: False)."""
+    angles = np.asarray(angles, dtype=np.float64)
+    k_low = np.ceil((lower - angles) / (2 * np.pi))
+    with np.errstate(invalid="ignore"):
+        return ~np.isnan(angles) & (angles + 2 * np.pi * k_low <= upper)
 
 
-#: θ'₂ grid used to decide whether the curve Θ'₃**(θ'₂) enters the joint limits.
-REACHABILITY_GRID = 20001
+def _solve_sinusoid(A: float, B: float, C: float, lower: float, upper: float) -> list[float]:
+    """Every θ in [lower, upper] with A cos θ + B sin θ = C [rad] (none if A = B = 0)."""
+    M = math.hypot(A, B)
+    if M == 0.0 or abs(C) > M:
+        return []
+    psi, half = math.atan2(B, A), math.acos(C / M)      # A cos θ + B sin θ = M cos(θ − ψ)
+    out = []
+    for base in (psi + half, psi - half):
+        k = math.ceil((lower - base) / (2 * math.pi))
+        while base + 2 * math.pi * k <= upper:
+            out.append(base + 2 * math.pi * k)
+            k += 1
+    return out
 
 
-def locus_reachability(robot: Robot, n_grid: int = REACHABILITY_GRID) -> dict[str, dict[str, Any]]:
-    """Which singular loci of (4.2) lie within the joint limits of `robot`.
+def _shoulder_breakpoints(robot: Robot, lower2: float, upper2: float, lower3: float, upper3: float) -> np.ndarray:
+    """The θ'₂ in [lower2, upper2] where a root Θ'₃**(θ'₂) can enter or leave [lower3, upper3] + 2πk,
+    sorted, ends included: where a root passes a θ'₃ limit (the shoulder factor r(θ'₂, c) = 0 at
+    c = lower3 or upper3, a sinusoid in θ'₂: (λ₄C_c − l₃S_c)C₂ − (l₂ + l₃C_c + λ₄S_c)S₂ = −l₁) and
+    where the roots appear or merge (discriminant 0: l₂S₂ = l₁ ± √(λ₄² + l₃²))."""
+    l1, l2, l3, lam4 = robot.l1, robot.l2, robot.l3, robot.lambda4
+    R = math.hypot(lam4, l3)
+    points = [lower2, upper2]
+    for c in (lower3, upper3):
+        points += _solve_sinusoid(lam4 * math.cos(c) - l3 * math.sin(c),
+                                  -(l2 + l3 * math.cos(c) + lam4 * math.sin(c)), -l1, lower2, upper2)
+    for rhs in (l1 + R, l1 - R):                     # l₂ sin θ'₂ = rhs
+        points += _solve_sinusoid(0.0, l2, rhs, lower2, upper2)
+    return np.unique(np.clip(points, lower2, upper2))
 
-    Returns, per locus ("wrist" θ'₅ = 0 or ±π, "elbow" Θ'₃*, "shoulder" Θ'₃**): ``reachable``
-    (bool) and the angles concerned [rad].  Θ'₃** is scanned on ``n_grid`` values of θ'₂ across
-    its limits, both roots; ``theta2_range`` is the reachable θ'₂ interval hull on that grid.
+
+def locus_reachability(robot: Robot) -> dict[str, dict[str, Any]]:
+    """Which singular loci of (4.2) lie within the joint limits of `robot`, decided exactly.
+
+    Returns, per locus ("wrist" θ'₅ = kπ, "elbow" Θ'₃*, "shoulder" Θ'₃**): ``reachable`` (bool) and
+    the angles concerned [rad].  wrist: ``theta5`` the zeros kπ of S₅ within the θ'₅ limits; elbow:
+    ``theta3_star`` both zeros (`theta3_star_roots`), ``within`` which of them (+ 2πk) lie in the θ'₃
+    limits; shoulder: ``root_reachable`` (2,) per root of (4.2), ``theta2_range`` the hull of the
+    θ'₂ within its limits at which a root lies within the θ'₃ limits (None if none).
+
+    No grid: whether Θ'₃(k)**(θ'₂) + 2πk lies in the θ'₃ limits can only change at the θ'₂ where a
+    root crosses a θ'₃ limit or where the roots appear (`_shoulder_breakpoints`, closed forms), so
+    it is decided at those points and once between each two of them, and the hull's ends are
+    breakpoints — exact up to the rounding of the roots (`root_atol_rad`).
     """
+    require_robot(robot, "locus_reachability (4.2)")
     lim = robot.limits_array
-    wrist_zeros = np.array([0.0, np.pi, -np.pi])
-    wrist_in = (wrist_zeros >= lim[4, 0]) & (wrist_zeros <= lim[4, 1])
+    lo5, hi5 = lim[4]
+    wrist_zeros = np.pi * np.arange(math.ceil(lo5 / math.pi), math.floor(hi5 / math.pi) + 1)
+    wrist_zeros = wrist_zeros[(wrist_zeros >= lo5) & (wrist_zeros <= hi5)]
     star = theta3_star_roots(robot)
     star_in = _shifts_within(star, lim[2, 0], lim[2, 1])
-    theta2 = np.linspace(lim[1, 0], lim[1, 1], n_grid)
-    dstar = singular_theta3_double_star(robot, theta2)
-    dstar_in = np.where(np.isnan(dstar), False, _shifts_within(np.nan_to_num(dstar), lim[2, 0], lim[2, 1]))
-    reach_any = dstar_in.any(axis=-1)
+    points = _shoulder_breakpoints(robot, lim[1, 0], lim[1, 1], lim[2, 0], lim[2, 1])
+    probes = np.concatenate([points, (points[:-1] + points[1:]) / 2])      # breakpoints, then midpoints
+    inside = _shifts_within(singular_theta3_double_star(robot, probes), lim[2, 0], lim[2, 1])   # (m, 2)
+    n = len(points)
+    at_point, between = inside[:n].any(-1), inside[n:].any(-1)
+    hull = np.concatenate([points[at_point], points[:-1][between], points[1:][between]])
     return {
-        "wrist": {"reachable": bool(wrist_in.any()), "theta5": wrist_zeros[wrist_in]},
+        "wrist": {"reachable": bool(wrist_zeros.size), "theta5": wrist_zeros},
         "elbow": {"reachable": bool(star_in.any()), "theta3_star": star, "within": star_in},
         "shoulder": {
-            "reachable": bool(reach_any.any()),
-            "root_reachable": dstar_in.any(axis=0),
-            "theta2_range": (float(theta2[reach_any].min()), float(theta2[reach_any].max()))
-            if reach_any.any() else None,
+            "reachable": bool(hull.size),
+            "root_reachable": inside.any(axis=0),
+            "theta2_range": (float(hull.min()), float(hull.max())) if hull.size else None,
         },
     }
 
 
 def minimal_increment(encoder_counts: int = 4096, gear_ratio: float = 100) -> float:
-    """Δθ'min = 2π / (counts · gear ratio) [rad], the smallest joint step the servo sees (Section 4)."""
-    for name, value in (("encoder_counts", encoder_counts), ("gear_ratio", gear_ratio)):
-        if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-            raise TypeError(f"{name} must be a positive number, got {type(value).__name__} {value!r}")
-        if not (math.isfinite(value) and value > 0):
-            raise ValueError(f"{name} must be finite and > 0, got {value}")
-    return 2 * math.pi / (encoder_counts * gear_ratio)
+    """Δθ'min = 2π / (counts · gear ratio) [rad], the smallest joint step the servo sees (Section 4).
+
+    encoder_counts : int ≥ 1 (counts per motor turn); gear_ratio : real, finite, > 0, with
+    counts · ratio ≥ 1 (one count cannot exceed one joint turn: Δθ'min ≤ 2π)."""
+    if isinstance(encoder_counts, (bool, np.bool_)) or not isinstance(encoder_counts, numbers.Integral):
+        raise TypeError(f"encoder_counts must be an int ≥ 1, got {type(encoder_counts).__name__} {encoder_counts!r}")
+    if encoder_counts < 1:
+        raise ValueError(f"encoder_counts must be an int ≥ 1, got {encoder_counts}")
+    gear_ratio = _finite_real("gear_ratio", gear_ratio, "motor turns per joint turn")
+    if gear_ratio <= 0:
+        raise ValueError(f"gear_ratio must be > 0, got {gear_ratio}")
+    if int(encoder_counts) * gear_ratio < 1:
+        raise ValueError(f"encoder_counts · gear_ratio must be ≥ 1 (one count at most one joint turn), got "
+                         f"{encoder_counts} · {gear_ratio}")
+    return 2 * math.pi / (int(encoder_counts) * gear_ratio)
 
 
 def dimensionless_jacobian(robot: Robot, J: Any) -> np.ndarray:
     """⁶J₆ (..., 6, 6) with its linear rows divided by the reach [mm], so that rank and singular
-    values do not depend on the unit of length."""
-    J = np.asarray(J, dtype=np.float64)
-    if J.shape[-2:] != (6, 6):
+    values do not depend on the unit of length.  J real and finite."""
+    require_robot(robot, "dimensionless_jacobian")
+    J = as_real_array(J, "J", "mm/rad, rad/rad")
+    if J.ndim < 2 or J.shape[-2:] != (6, 6):
         raise ValueError(f"J must have shape (..., 6, 6), got {J.shape}")
     scale = np.array([1 / robot.reach_mm] * 3 + [1.0] * 3)[:, None]
     return J * scale
@@ -273,6 +332,11 @@ def dimensionless_jacobian(robot: Robot, J: Any) -> np.ndarray:
 
 def jacobian_rank(robot: Robot, q: Any, rtol: float = RANK_RTOL) -> np.ndarray:
     """rank ⁶J₆ at q (..., 6) [rad]: singular values of the dimensionless Jacobian above
-    rtol·σ_max (default `RANK_RTOL`, the entries' rounding).  Returns (...) int."""
+    rtol·σ_max (default `RANK_RTOL`, the entries' rounding).  rtol real, finite, 0 < rtol < 1.
+    Returns (...) int."""
+    require_robot(robot, "jacobian_rank")
+    rtol = _finite_real("rtol", rtol, "relative to σ_max")
+    if not 0 < rtol < 1:
+        raise ValueError(f"rtol must be in (0, 1) (a fraction of σ_max), got {rtol}")
     sv = np.linalg.svd(dimensionless_jacobian(robot, jacobian(robot, q)), compute_uv=False)
     return np.sum(sv > rtol * sv[..., :1], axis=-1)

@@ -116,3 +116,24 @@ def det_rounding_bound(J: np.ndarray, entry_atol: np.ndarray) -> np.ndarray:
     J = np.asarray(J, dtype=np.float64)
     delta = entry_atol + DET_LU_REL * np.linalg.norm(J, axis=-2)[..., None, :]
     return np.sum(np.abs(np.swapaxes(adjugate(J), -1, -2)) * delta, axis=(-2, -1))
+
+
+# -- input validation (validate) ------------------------------------------------------------
+
+#: Rigid-transform inputs (link matrices A of `jacobian_from_links`, `Robot.base`, `Robot.tool`) and
+#: unit axes: a rotation computed in float64 through a chain of ≤ 6 products has entries within
+#: CHAIN_REL of an orthonormal R, so |RᵀR − I| ≤ 2·√3·CHAIN_REL to first order (measured: ≤ 9·EPS
+#: for the chains of the suite); an axis is a column of such an R.  ×√3 margin → 6·CHAIN_REL.
+#: Orthonormal within it, det R = ±1 within 1.5·RIGID_ATOL, so the sign of det R decides +1.
+RIGID_ATOL = 6 * CHAIN_REL
+
+#: Bound on a joint limit or joint offset [rad]: a vendor's widest range is ±450° = ±2.5π (a
+#: continuous axis 6) and an offset of θ' = sign·q + offset is ≤ π, so |θ'| ≤ 3.5π < 4π.  Limits
+#: typed in degrees (±170, ±65) lie far beyond it.
+LIMIT_BOUND_RAD = 4 * math.pi
+
+#: Range of `Robot.reach_mm` [mm]: every quantity of ref_impl and its bounds is a product of ≤ 6
+#: lengths or inverse lengths (det ⁶J₆ ∝ reach³, sv_product_atol ∝ reach⁴, the dimensionless
+#: Jacobian ∝ 1/reach), so reach in [10⁻⁵⁰, 10⁵⁰] keeps them in float64's normal range 10^±307.
+REACH_MIN_MM = 1e-50
+REACH_MAX_MM = 1e50

@@ -1,3 +1,4 @@
+import re
 import numpy as np
 import pytest
 from hypothesis import given
@@ -116,3 +117,61 @@ def test_gripper_to_flange_differentials_match_the_motion_of_o7(rng):
 def test_differentials_reject_bad_shape():
     with pytest.raises(ValueError, match=r"d7 must have shape \(\.\.\., 6\)"):
         ri.gripper_to_flange_differentials(ri.IRB1400, np.zeros(3))
+
+
+# -- validation of the general method (issue 12) -----------------------------------------------
+
+from ref_impl.tolerances import RIGID_ATOL    # noqa: E402
+
+
+def _links_and_axes():
+    """IRB-1400's link matrices at a fixed q, with their axes z, (6, 4, 4) and (6, 3)."""
+    return ri.link_matrices(ri.IRB1400, np.linspace(-1, 1, 6)), np.tile([0.0, 0.0, 1.0], (6, 1))
+
+
+def _with(A, index, value):
+    A = np.array(A, dtype=float)
+    A[index] = value
+    return A
+
+
+@pytest.mark.parametrize("make, exc, text", [
+    (lambda A, u: (_with(A, (2, 0, 3), np.nan), u), ValueError, "A must be finite"),
+    (lambda A, u: (A, np.zeros((6, 3))), ValueError, "axes must be unit vectors"),
+    (lambda A, u: (A, 2 * u), ValueError, "axes must be unit vectors"),
+    (lambda A, u: (A, _with(u, (4, 2), np.inf)), ValueError, "axes must be finite"),
+    (lambda A, u: (A * np.array([2.0, 2, 2, 1])[:, None], u), ValueError, "A must be a rigid transform"),
+    (lambda A, u: (_with(A, (1, 0, 1), 0.5), u), ValueError, "A must be a rigid transform"),
+    (lambda A, u: (A @ np.diag([1.0, 1, -1, 1]), u), ValueError, "is a mirror"),
+    (lambda A, u: (_with(A, (3, 3), [1.0, 2, 3, 4]), u), ValueError, "A must have last row [0, 0, 0, 1] at index (3,)"),
+    (lambda A, u: ("links", u), TypeError, "A must be a real array"),
+    (lambda A, u: (A.astype(complex), u), TypeError, "A must be a real array"),
+    (lambda A, u: (A, "z"), TypeError, "axes must be a real array"),
+    (lambda A, u: (np.zeros((0, 4, 4)), None), ValueError, "A must have shape (..., n, 4, 4) with n ≥ 1"),
+    (lambda A, u: (np.broadcast_to(A, (2, 6, 4, 4)), np.broadcast_to(u, (3, 6, 3))), ValueError, "must broadcast"),
+])
+def test_jacobian_from_links_refuses_garbage(make, exc, text):
+    A, u = make(*_links_and_axes())
+    with pytest.raises(exc, match=re.escape(text)):
+        ri.jacobian_from_links(A, axes=u)
+
+
+def test_jacobian_from_links_tolerance_has_a_twin():
+    # scaling a rotation (an axis) by 1 + s moves RᵀR − I (|u| − 1) by ≈ 2s (s): accepted at
+    # RIGID_ATOL/4, refused at 2·RIGID_ATOL
+    A, u = _links_and_axes()
+    B = A.copy()
+    B[2, :3, :3] *= 1 + RIGID_ATOL / 4
+    assert np.isfinite(ri.jacobian_from_links(B, axes=u * (1 + RIGID_ATOL / 4))).all()
+    B[2, :3, :3] *= 1 + 2 * RIGID_ATOL
+    with pytest.raises(ValueError, match=re.escape("A must be a rigid transform: its rotation block at index (2,)")):
+        ri.jacobian_from_links(B, axes=u)
+    with pytest.raises(ValueError, match="axes must be unit vectors"):
+        ri.jacobian_from_links(A, axes=u * (1 + 2 * RIGID_ATOL))
+
+
+@pytest.mark.parametrize("fn, arg", [(ri.jacobian_general, np.zeros(6)), (ri.gripper_to_flange_differentials, np.zeros(6)),
+                                     (ri.jacobian, np.zeros(6))])
+def test_a_non_robot_is_a_type_error_naming_the_function_called(fn, arg):
+    with pytest.raises(TypeError, match=f"^{fn.__name__} .*robot must be a Robot"):
+        fn(None, arg)

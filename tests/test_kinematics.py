@@ -1,3 +1,4 @@
+import re
 import numpy as np
 import pytest
 
@@ -100,3 +101,51 @@ def test_bad_q_raises(fn):
         fn(ri.IRB1400, np.zeros(4))
     with pytest.raises(ValueError, match="q must be finite"):
         fn(ri.IRB1400, [0, np.nan, 0, 0, 0, 0])
+
+
+# -- validation (issue 12) ---------------------------------------------------------------------
+
+@pytest.mark.parametrize("fn, args", [
+    (ri.forward_kinematics, (np.zeros(6),)), (ri.gripper_pose, (np.zeros(6),)),
+    (ri.partial_chain, (np.zeros(6), 2)), (ri.link_matrices, (np.zeros(6),)),
+    (ri.link_matrices_from_dh, (np.zeros(6),)), (ri.gripper_matrix, ()),
+    (ri.forward_kinematics_closed_form, (np.zeros(6),)),
+])
+@pytest.mark.parametrize("robot_arg", [None, "irb1400", ri.IRB1400.dh_table()])
+def test_a_non_robot_is_a_type_error_naming_the_function_called(fn, args, robot_arg):
+    with pytest.raises(TypeError, match=f"^{fn.__name__} .*robot must be a Robot"):
+        fn(robot_arg, *args)
+
+
+@pytest.mark.parametrize("args, exc, text", [
+    (("0.1", 0, 0, 1, 0), TypeError, "theta must be a real array"),
+    ((0.1, np.nan, 0, 1, 0), ValueError, "d must be finite"),
+    ((0.1, 0, [1 + 2j], 1, 0), TypeError, "a must be a real array"),
+    ((0.1, 0, 0, 1, 1), ValueError, "cos_alpha and sin_alpha must be the cosine and sine of one angle"),
+    ((0.1, 0, 0, 2, 0), ValueError, "cos_alpha and sin_alpha must be the cosine and sine of one angle"),
+    ((np.zeros(3), np.zeros(2), 0, 1, 0), ValueError, "theta, d, a, cos_alpha, sin_alpha must broadcast together"),
+])
+def test_dh_transform_refuses_garbage(args, exc, text):
+    with pytest.raises(exc, match=re.escape(text)):
+        ri.dh_transform(*args)
+
+
+@pytest.mark.parametrize("axes, theta, exc, text", [
+    ([0, 0, 0], 0.3, ValueError, "axes must be unit vectors"),
+    ([0, 0, 2], 0.3, ValueError, "axes must be unit vectors"),
+    ([0, 0.7071, 0.7071], 0.3, ValueError, "axes must be unit vectors"),
+    ([0, 0, np.nan], 0.3, ValueError, "axes must be finite"),
+    ([0, 1], 0.3, ValueError, "axes must have shape (..., 3)"),
+    ("z", 0.3, TypeError, "axes must be a real array"),
+    ([0, 0, 1], np.inf, ValueError, "theta must be finite"),
+    ([0, 0, 1], [None], TypeError, "theta must be a real array"),
+    (np.eye(3), np.zeros(2), ValueError, "axes (..., 3) and theta (...) must broadcast together"),
+])
+def test_axis_angle_matrix_refuses_garbage(axes, theta, exc, text):
+    with pytest.raises(exc, match=re.escape(text)):
+        ri.axis_angle_matrix(axes, theta)
+
+
+def test_axis_angle_matrix_broadcasts_axes_against_angles():
+    T = ri.axis_angle_matrix(np.eye(3), np.zeros((5, 3)))
+    assert T.shape == (5, 3, 4, 4) and np.array_equal(T, np.broadcast_to(np.eye(4), T.shape))

@@ -70,3 +70,77 @@ def test_limits_check_names_the_joint():
     with pytest.raises(ValueError, match=r"θ'3 = 1.22173 rad at index \(2,\) is outside the limits"):
         ri.check_within_limits(ri.IRB1400, q)
     assert ri.within_limits(ri.IRB1400, np.zeros((2, 6))).tolist() == [True, True]
+
+
+# -- validation of the Robot record (issue 12) ------------------------------------------------
+
+from ref_impl.kinematics import axis_angle_matrix                       # noqa: E402
+from ref_impl.tolerances import LIMIT_BOUND_RAD, REACH_MAX_MM, RIGID_ATOL   # noqa: E402
+
+PAPER = dict(l1=150, l2=600, l3=120, lambda1=475, lambda4=720, lambda6=85)
+
+
+def _scaled_rotation(factor):
+    """A rotation computed through six float64 products, then scaled by `factor`."""
+    R = np.eye(4)
+    for k, axis in enumerate(np.eye(3).tolist() * 2):
+        R = R @ axis_angle_matrix(axis, 0.3 + 0.4 * k)
+    R[:3, :3] *= factor
+    return R
+
+
+@pytest.mark.parametrize("field, value, exc, text", [
+    ("limits", ((-170, 170),) * 6, ValueError, "were they given in degrees"),
+    ("limits", ((0.0, LIMIT_BOUND_RAD * 1.01),) * 6, ValueError, "limits: 12.692 at index (0, 1) is beyond ±4π"),
+    ("limits", "abc", TypeError, "limits must be a real array"),
+    ("joint_offsets", (0, 90, 0, 0, 0, 0), ValueError, "joint_offsets: 90 at index (1,) is beyond ±4π"),
+    ("joint_offsets", (0, 0, 0), ValueError, "joint_offsets must have shape (6,)"),
+    ("joint_signs", "abcdef", TypeError, "joint_signs must be a real array"),
+    ("joint_signs", (1, 1, 1), ValueError, "joint_signs must be 6 numbers"),
+    ("l1", True, TypeError, "l1 must be a real number"),
+    ("l2", 1e60, ValueError, "reach Σ|length| in [1e-50, 1e+50] mm"),
+    ("name", 3, TypeError, "name must be a str"),
+    ("source", None, TypeError, "source must be a str"),
+    ("base", np.diag([2.0, 2.0, 2.0, 1.0]), ValueError, "base must be a rigid transform"),
+    ("tool", [[1, 0.5, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], ValueError, "tool must be a rigid transform"),
+    ("base", np.diag([1.0, 1.0, -1.0, 1.0]), ValueError, "base must be a rigid transform: its rotation block is a mirror"),
+    ("tool", [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [1, 2, 3, 4]], ValueError, "tool must have last row [0, 0, 0, 1]"),
+    ("base", [["a"] * 4] * 4, TypeError, "base must be a real array"),
+    ("tool", np.full((4, 4), np.nan), ValueError, "tool must be finite"),
+])
+def test_robot_refuses_garbage_naming_the_field(field, value, exc, text):
+    kwargs = dict(PAPER)
+    kwargs[field] = value
+    with pytest.raises(exc, match=re.escape(text)):
+        ri.Robot(**kwargs)
+
+
+def test_robot_refuses_an_arm_of_no_extent():
+    with pytest.raises(ValueError, match="all zero .reach 0 mm."):
+        ri.Robot(l1=0, l2=0, l3=0, lambda1=0, lambda4=0, lambda6=0)
+    assert ri.Robot(l1=0, l2=0, l3=0, lambda1=1e-3, lambda4=0, lambda6=0).reach_mm == 1e-3
+    assert ri.Robot(**dict(PAPER, l2=REACH_MAX_MM / 2)).reach_mm <= REACH_MAX_MM
+
+
+def test_limits_up_to_the_bound_are_accepted_in_rad():
+    robot = ri.Robot(**PAPER, limits=((-LIMIT_BOUND_RAD, LIMIT_BOUND_RAD),) * 6,
+                     joint_offsets=(0, math.pi, -math.pi, 0, 0, LIMIT_BOUND_RAD))
+    assert robot.limits_array.max() == LIMIT_BOUND_RAD
+
+
+def test_rigid_tolerance_accepts_computed_rotations_and_refuses_a_small_multiple():
+    # twin of RIGID_ATOL: scaling R by 1 + s moves RᵀR − I by ≈ 2s
+    assert ri.Robot(**PAPER, base=_scaled_rotation(1.0), tool=_scaled_rotation(1 + RIGID_ATOL / 4)).base
+    with pytest.raises(ValueError, match="base must be a rigid transform"):
+        ri.Robot(**PAPER, base=_scaled_rotation(1 + 2 * RIGID_ATOL))
+
+
+def test_numpy_scalars_are_real_numbers():
+    robot = ri.Robot(l1=np.float32(150), l2=np.int64(600), l3=120, lambda1=475, lambda4=720, lambda6=85)
+    assert robot.l1 == 150.0 and isinstance(robot.l2, float)
+
+
+@pytest.mark.parametrize("fn", [ri.within_limits, ri.check_within_limits])
+def test_limit_checks_need_a_robot(fn):
+    with pytest.raises(TypeError, match=f"^{fn.__name__}: robot must be a Robot"):
+        fn(None, np.zeros(6))

@@ -208,3 +208,139 @@ def test_section4_shoulder_example():
         q3[2] += s * DELTA
         _close_to_printed(key, ri.jacobian_det(ri.IRB1400, q3))
         assert ri.jacobian_rank(ri.IRB1400, q3) == 6
+
+
+# -- validation (issue 12) ---------------------------------------------------------------------
+
+import dataclasses  # noqa: E402
+import re  # noqa: E402
+
+ROBOT_FUNCTIONS = [
+    (ri.singular_factors, (np.zeros(6),)), (ri.jacobian_det, (np.zeros(6),)),
+    (ri.jacobian_det_printed, (np.zeros(6),)), (ri.singular_distances, (np.zeros(6),)),
+    (ri.vanishing_factors, (np.zeros(6), 1e-3)), (ri.elbow_distance, (0.3,)), (ri.theta3_star_dd, ()),
+    (ri.singular_theta3_star, ()), (ri.theta3_star_roots, ()), (ri.theta3_double_star_discriminant, (0.3,)),
+    (ri.singular_theta3_double_star, (0.3,)), (ri.locus_reachability, ()),
+    (ri.dimensionless_jacobian, (np.eye(6),)), (ri.jacobian_rank, (np.zeros(6),)),
+]
+
+
+@pytest.mark.parametrize("fn, args", ROBOT_FUNCTIONS, ids=[f.__name__ for f, _ in ROBOT_FUNCTIONS])
+@pytest.mark.parametrize("robot_arg", [None, {"l1": 150}], ids=["None", "dict"])
+def test_a_non_robot_is_a_type_error_naming_the_function_called(fn, args, robot_arg):
+    with pytest.raises(TypeError, match=f"^{fn.__name__}.*robot must be a Robot"):
+        fn(robot_arg, *args)
+
+
+def test_vanishing_factors_takes_numpy_scalars_and_refuses_bool_and_text():
+    q = np.zeros((2, 6))
+    q[1, 4] = 5e-4
+    expected = ri.vanishing_factors(ri.IRB1400, q, 1e-3)
+    assert np.array_equal(ri.vanishing_factors(ri.IRB1400, q, np.float32(1e-3)), expected)
+    assert np.array_equal(ri.vanishing_factors(ri.IRB1400, q, np.int64(0)), ri.vanishing_factors(ri.IRB1400, q, 0))
+    for tol, exc in ((True, TypeError), ("0.1", TypeError), (None, TypeError), (np.array([0.1]), TypeError),
+                     (float("nan"), ValueError), (-1e-9, ValueError), (float("inf"), ValueError)):
+        with pytest.raises(exc, match="tol must be"):
+            ri.vanishing_factors(ri.IRB1400, q, tol)
+
+
+@pytest.mark.parametrize("rtol, exc", [(-1.0, ValueError), (0.0, ValueError), (1.0, ValueError), (2, ValueError),
+                                       (float("nan"), ValueError), (float("inf"), ValueError),
+                                       ("1e-12", TypeError), (True, TypeError), (None, TypeError)])
+def test_jacobian_rank_refuses_a_meaningless_rtol(rtol, exc):
+    with pytest.raises(exc, match="rtol must be"):
+        ri.jacobian_rank(ri.IRB1400, np.zeros(6), rtol)
+
+
+def test_jacobian_rank_rtol_is_a_fraction_of_sigma_max():
+    q = np.zeros(6)                                           # on the wrist locus: rank 5
+    assert ri.jacobian_rank(ri.IRB1400, q, np.float32(1e-6)) == 5
+    assert ri.jacobian_rank(ri.IRB1400, q, 0.999) == 1
+
+
+@pytest.mark.parametrize("fn, bad, exc, text", [
+    (ri.theta3_double_star_discriminant, np.nan, ValueError, "theta2 must be finite"),
+    (ri.theta3_double_star_discriminant, "0.3", TypeError, "theta2 must be a real array"),
+    (ri.singular_theta3_double_star, [0.1, np.inf], ValueError, "theta2 must be finite [rad], got inf at index (1,)"),
+    (ri.singular_theta3_double_star, [True], TypeError, "theta2 must be a real array"),
+    (ri.elbow_distance, np.nan, ValueError, "theta3 must be finite"),
+    (ri.elbow_distance, "x", TypeError, "theta3 must be a real array"),
+    (ri.dimensionless_jacobian, np.full((6, 6), np.nan), ValueError, "J must be finite"),
+    (ri.dimensionless_jacobian, [["a"] * 6] * 6, TypeError, "J must be a real array"),
+    (ri.dimensionless_jacobian, np.eye(5), ValueError, "J must have shape (..., 6, 6)"),
+    (ri.dimensionless_jacobian, np.ones(6), ValueError, "J must have shape (..., 6, 6)"),
+])
+def test_angle_and_jacobian_arguments_are_checked(fn, bad, exc, text):
+    with pytest.raises(exc, match=re.escape(text)):
+        fn(ri.IRB1400, bad)
+
+
+@pytest.mark.parametrize("counts, ratio, exc, text", [
+    (4096.0, 100, TypeError, "encoder_counts must be an int"), (True, 100, TypeError, "encoder_counts must be an int"),
+    (4096, True, TypeError, "gear_ratio must be a real number"), (4096, float("nan"), ValueError, "gear_ratio must be finite"),
+    (4096, 0, ValueError, "gear_ratio must be > 0"), (1, 0.5, ValueError, "encoder_counts · gear_ratio must be ≥ 1"),
+    (4096, 1e-300, ValueError, "encoder_counts · gear_ratio must be ≥ 1"),
+])
+def test_minimal_increment_is_at_most_one_turn(counts, ratio, exc, text):
+    with pytest.raises(exc, match=re.escape(text)):
+        ri.minimal_increment(counts, ratio)
+    assert ri.minimal_increment(np.int64(1), 1.0) == 2 * math.pi
+
+
+# -- locus_reachability is exact (issue 12: a grid of n_grid θ'2 values could miss a locus) -------
+
+def test_reachability_finds_a_shoulder_locus_that_only_touches_the_limits():
+    # Θ'3(2)**(θ'2) of IRB-1400 has a maximum where its θ'2-derivative vanishes, S2 = (l1² + l2² − R²)/(2 l1 l2);
+    # with the θ'3 range starting just below that maximum the locus is inside the limits on a θ'2
+    # interval ~1e-6 rad wide: a grid of 20001 θ'2 values (step 1.2e-4 rad) misses it
+    r = ri.IRB1400
+    R = math.hypot(r.lambda4, r.l3)
+    theta2 = math.asin((r.l1 ** 2 + r.l2 ** 2 - R ** 2) / (2 * r.l1 * r.l2))
+    top = float(ri.singular_theta3_double_star(r, theta2)[1])
+    lim = r.limits_array.copy()
+    lim[2] = (top - 1e-12, top + 0.3)
+    robot = dataclasses.replace(r, limits=tuple(map(tuple, lim)))
+    q = np.array([0.0, theta2, top, 0.0, 0.5, 0.0])            # the witness: inside the limits, on the locus
+    assert ri.within_limits(robot, q) and abs(ri.singular_factors(robot, q)[SHOULDER]) <= _root_atol(robot)
+    reach = ri.locus_reachability(robot)["shoulder"]
+    assert reach["reachable"] and reach["root_reachable"].tolist() == [False, True]
+    lo, hi = reach["theta2_range"]
+    assert lo <= theta2 <= hi and hi - lo < 1e-4
+
+
+def test_reachability_sees_loci_beyond_one_turn():
+    lim = np.array(ri.IRB1400.limits)
+    lim[4] = (5.0, 7.0)                                        # contains θ'5 = 2π
+    lim[2] = (10.8, 10.9)                                      # contains the other Θ'3* + 4π ≈ 10.83
+    robot = dataclasses.replace(ri.IRB1400, limits=tuple(map(tuple, lim)))
+    reach = ri.locus_reachability(robot)
+    assert reach["wrist"]["reachable"] and reach["wrist"]["theta5"].tolist() == [2 * math.pi]
+    assert reach["elbow"]["reachable"] and reach["elbow"]["within"].tolist() == [False, True]
+    assert lim[2, 0] <= ri.theta3_star_roots(robot)[1] + 4 * math.pi <= lim[2, 1]
+
+
+#: θ'2 grid of the witness below; the exact hull's ends may lie up to one step beyond the grid's.
+WITNESS_GRID = 100_001
+
+
+def test_reachability_agrees_with_a_dense_grid_for_random_robots(rng):
+    for _ in range(40):
+        L = rng.uniform(-1000, 1000, 6)
+        lim = np.sort(rng.uniform(-2 * math.pi, 2 * math.pi, (6, 2)), axis=1)
+        robot = ri.Robot(l1=L[0], l2=L[1], l3=L[2], lambda1=L[3], lambda4=L[4], lambda6=L[5], limits=tuple(map(tuple, lim)))
+        theta2 = np.linspace(lim[1, 0], lim[1, 1], WITNESS_GRID)
+        q = np.zeros((WITNESS_GRID, 2, 6))
+        q[..., 1] = theta2[:, None]
+        q[..., 2] = ri.singular_theta3_double_star(robot, theta2)
+        wrapped = np.where(np.isnan(q[..., 2]), np.inf, q[..., 2])
+        inside = np.zeros(wrapped.shape, bool)
+        for k in range(-3, 4):                                  # the θ'3 limits lie within ±2π + π
+            inside |= (wrapped + 2 * math.pi * k >= lim[2, 0]) & (wrapped + 2 * math.pi * k <= lim[2, 1])
+        exact = ri.locus_reachability(robot)["shoulder"]
+        assert exact["reachable"] or not inside.any()
+        step = theta2[1] - theta2[0]
+        if inside.any():
+            assert exact["root_reachable"].tolist() == inside.any(axis=0).tolist()
+            lo, hi = exact["theta2_range"]
+            assert lo - step <= theta2[inside.any(-1)].min() <= lo + step
+            assert hi - step <= theta2[inside.any(-1)].max() <= hi + step
