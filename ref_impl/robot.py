@@ -171,7 +171,7 @@ class Robot:
             raise ValueError("l1, l2, l3, lambda1, lambda4, lambda6, lambda7 are all zero (reach 0 mm): the arm has "
                              "no extent, and the dimensionless Jacobian (jacobian_rank) divides by the reach")
         if not REACH_MIN_MM <= reach <= REACH_MAX_MM:
-            raise ValueError(f"the lengths l1 … lambda7 must sum to a reach Σ|length| in [{REACH_MIN_MM:g}, "
+            raise ValueError(f"l1, l2, l3, lambda1, lambda4, lambda6, lambda7 must sum to a reach Σ|length| in [{REACH_MIN_MM:g}, "
                              f"{REACH_MAX_MM:g}] mm (REACH_MIN_MM, REACH_MAX_MM: float64 range), got {reach:.6g} mm")
         lim = _angles("limits", self.limits, (N_JOINTS, 2))
         bad = np.flatnonzero(lim[:, 0] > lim[:, 1])
