@@ -40,6 +40,11 @@ def test_crosscheck_covers_every_library_path_and_set(result):
             "wrist+elbow(1)", "wrist+shoulder(1)"} <= sets
 
 
+def test_crosscheck_every_library_with_a_jacobian_had_it_compared(result):
+    compared = {r.library for r in result.records if r.jacobian_compared}
+    assert compared == {r.library for r in result.records if r.library != "opw"}     # OPW is FK-only
+
+
 def test_crosscheck_fk_of_every_model_agrees_first(result):
     bad = [f"{r.library}/{r.path}/{r.sample_set}: {r.fk_pos_max_mm:.3g} mm, {r.fk_rot_max:.3g}"
            for r in result.records if not r.fk_ok]
@@ -48,13 +53,13 @@ def test_crosscheck_fk_of_every_model_agrees_first(result):
 
 def test_crosscheck_jacobian_entries_agree(result):
     bad = [f"{r.library}/{r.path}/{r.sample_set}: lin {r.lin_max_mm:.3g} > {r.lin_atol_mm:.3g} mm "
-           f"or ang {r.ang_max:.3g} > {r.ang_atol:.3g}" for r in result.records if not r.jac_ok]
+           f"or ang {r.ang_max:.3g} > {r.ang_atol:.3g}" for r in result.records if r.jacobian_compared and not r.jac_ok]
     assert not bad, bad
 
 
 def test_crosscheck_determinant_three_ways(result):
     bad = [f"{r.library}/{r.path}/{r.sample_set}: LU {r.det_lu_ratio_max:.3g}, ∏σ {r.det_sv_ratio_max:.3g} of bound"
-           for r in result.records if not r.det_ok]
+           for r in result.records if r.jacobian_compared and not r.det_ok]
     assert not bad, bad
 
 
