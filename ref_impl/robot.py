@@ -132,16 +132,23 @@ class Robot:
         Offsets λᵢ along z_{i-1} [mm] (signed).
     lambda7 : float
         Gripper length λ₇ of E, Eq. (2.1b) [mm].  Default 0 (frame 7 = frame 6).
+        The lengths are real numbers (int, float, numpy scalar; not bool), finite, and their
+        absolute sum, the reach, lies in [REACH_MIN_MM, REACH_MAX_MM] (so not 0).
     limits : (6, 2) sequence
-        Lower and upper limit of each θ'ᵢ [rad].  Default ±π.
+        Lower and upper limit of each θ'ᵢ [rad], lower ≤ upper, within ±LIMIT_BOUND_RAD = ±4π
+        (limits in degrees are refused with a hint).  Default ±π.
     name : str
         Readable id used in reports and test ids.
     joint_signs, joint_offsets : (6,) sequences
-        Map of the vendor's joint values q to θ': θ' = sign·q + offset [rad].  Default identity.
+        Map of the vendor's joint values q to θ': θ' = sign·q + offset [rad], signs ±1, offsets
+        within ±LIMIT_BOUND_RAD.  Default identity.
     base, tool : 4x4
-        Vendor base frame → paper frame 0, and frame 6 → vendor flange [mm].  Default identity.
+        Vendor base frame → paper frame 0, and frame 6 → vendor flange [mm].  Rigid transforms:
+        last row [0, 0, 0, 1], rotation orthonormal within RIGID_ATOL, det +1.  Default identity.
     source : str
         Where the numbers come from.
+
+    Every violation raises TypeError (wrong type) or ValueError (wrong value) naming the field.
     """
 
     l1: float

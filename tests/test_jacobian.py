@@ -5,7 +5,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 import ref_impl as ri
-from ref_impl.tolerances import fd_atol, fk_atol_mm, jacobian_atol
+from ref_impl.tolerances import RIGID_ATOL, fd_atol, fk_atol_mm, jacobian_atol
 
 from conftest import body_jacobian_fd, random_q, worst
 
@@ -121,7 +121,6 @@ def test_differentials_reject_bad_shape():
 
 # -- validation of the general method (issue 12) -----------------------------------------------
 
-from ref_impl.tolerances import RIGID_ATOL    # noqa: E402
 
 
 def _links_and_axes():

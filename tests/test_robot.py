@@ -5,6 +5,8 @@ import numpy as np
 import pytest
 
 import ref_impl as ri
+from ref_impl.kinematics import axis_angle_matrix
+from ref_impl.tolerances import LIMIT_BOUND_RAD, REACH_MAX_MM, REACH_MIN_MM, RIGID_ATOL
 
 
 def test_irb1400_parameters_are_the_papers():
@@ -74,8 +76,6 @@ def test_limits_check_names_the_joint():
 
 # -- validation of the Robot record (issue 12) ------------------------------------------------
 
-from ref_impl.kinematics import axis_angle_matrix                       # noqa: E402
-from ref_impl.tolerances import LIMIT_BOUND_RAD, REACH_MAX_MM, RIGID_ATOL   # noqa: E402
 
 PAPER = dict(l1=150, l2=600, l3=120, lambda1=475, lambda4=720, lambda6=85)
 
@@ -120,6 +120,11 @@ def test_robot_refuses_an_arm_of_no_extent():
         ri.Robot(l1=0, l2=0, l3=0, lambda1=0, lambda4=0, lambda6=0)
     assert ri.Robot(l1=0, l2=0, l3=0, lambda1=1e-3, lambda4=0, lambda6=0).reach_mm == 1e-3
     assert ri.Robot(**dict(PAPER, l2=REACH_MAX_MM / 2)).reach_mm <= REACH_MAX_MM
+    tiny = dict(l1=0, l2=0, l3=0, lambda4=0, lambda6=0)
+    assert ri.Robot(**tiny, lambda1=REACH_MIN_MM).reach_mm == REACH_MIN_MM
+    for kwargs in (dict(PAPER, l2=2 * REACH_MAX_MM), dict(tiny, lambda1=REACH_MIN_MM / 2)):
+        with pytest.raises(ValueError, match="must sum to a reach"):
+            ri.Robot(**kwargs)
 
 
 def test_limits_up_to_the_bound_are_accepted_in_rad():

@@ -1,4 +1,6 @@
+import dataclasses
 import math
+import re
 
 import numpy as np
 import pytest
@@ -212,8 +214,6 @@ def test_section4_shoulder_example():
 
 # -- validation (issue 12) ---------------------------------------------------------------------
 
-import dataclasses  # noqa: E402
-import re  # noqa: E402
 
 ROBOT_FUNCTIONS = [
     (ri.singular_factors, (np.zeros(6),)), (ri.jacobian_det, (np.zeros(6),)),
