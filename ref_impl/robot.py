@@ -63,19 +63,27 @@ def check_rigid(T: np.ndarray, name: str) -> np.ndarray:
     and the index of the first that is not: last row exactly [0, 0, 0, 1], rotation block R
     orthonormal within `RIGID_ATOL` (max |RᵀR − I|) and det R = +1 (not a mirror)."""
     from .tolerances import RIGID_ATOL            # tolerances imports this module
-    bad = np.any(T[..., 3, :] != np.array([0.0, 0.0, 0.0, 1.0]), axis=-1)
+    batch = T.shape[:-2]
+    F = np.ascontiguousarray(T.reshape(-1, 16).T)   # entry (i, j) of every matrix is row 4i + j
+    r = [[F[4 * i + j] for j in range(4)] for i in range(4)]
+    bad = ((r[3][0] != 0) | (r[3][1] != 0) | (r[3][2] != 0) | (r[3][3] != 1)).reshape(batch)
     if np.any(bad):
         idx = tuple(int(i) for i in np.argwhere(bad)[0])
         raise ValueError(f"{name} must have last row [0, 0, 0, 1]{_at(idx)}, got {T[idx][3].tolist()}")
-    R = T[..., :3, :3]
-    defect = np.abs(np.swapaxes(R, -1, -2) @ R - np.eye(3)).max(axis=(-2, -1))
-    bad = defect > RIGID_ATOL
+    defect = np.zeros(F.shape[1])
+    for i in range(3):                             # (RᵀR)ᵢⱼ = column i · column j
+        for j in range(i, 3):
+            g = r[0][i] * r[0][j] + r[1][i] * r[1][j] + r[2][i] * r[2][j] - (1.0 if i == j else 0.0)
+            np.maximum(defect, np.abs(g), out=defect)
+    defect = defect.reshape(batch)
+    bad = ~(defect <= RIGID_ATOL)
     if np.any(bad):
         idx = tuple(int(i) for i in np.argwhere(bad)[0])
         raise ValueError(f"{name} must be a rigid transform: its rotation block{_at(idx)} is not orthonormal, "
                          f"max |RᵀR − I| = {defect[idx]:.3g} > RIGID_ATOL = {RIGID_ATOL:.3g} (scaled, skewed, "
                          "or rounded to a few digits?)")
-    det = np.einsum("...i,...i->...", R[..., 0], np.cross(R[..., 1], R[..., 2]))
+    det = (r[0][0] * (r[1][1] * r[2][2] - r[2][1] * r[1][2]) - r[1][0] * (r[0][1] * r[2][2] - r[2][1] * r[0][2])
+           + r[2][0] * (r[0][1] * r[1][2] - r[1][1] * r[0][2])).reshape(batch)
     bad = det < 0
     if np.any(bad):
         idx = tuple(int(i) for i in np.argwhere(bad)[0])

@@ -189,7 +189,7 @@ def test_crosscheck_samples_give_no_false_disagreement(name):
 
 #: Seeds and random-set sizes of the long property run: the random set's size shifts the generator
 #: before the near-singular sets are drawn, so (seed, n) pairs are distinct sample sets.
-LONG_RUNS = [(seed, (1, 3, 7, 10, 49, 51)[seed % 6]) for seed in range(12)]
+LONG_RUNS = [(seed, (1, 3, 7, 10, 49, 51)[seed % 6]) for seed in range(18)]
 
 
 @pytest.mark.slow
