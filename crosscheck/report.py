@@ -473,7 +473,7 @@ def render_singularities(result: SingularitiesReport, sticks: str, smap: str) ->
             f"[{math.degrees(robot.limits[2][0]):.0f}°, {math.degrees(robot.limits[2][1]):.0f}°] |",
             f"| Θ'3(1)**, Θ'3(2)** (shoulder, Fig. 6) | {reach['shoulder']['reachable']} | roots reachable: "
             f"{reach['shoulder']['root_reachable'].tolist()}; for θ'2 in [{math.degrees(lo):.2f}°, {math.degrees(hi):.2f}°] "
-            f"(on a {ri.singularities.REACHABILITY_GRID}-point θ'2 grid) |"]
+            "(exact: decided at the closed-form θ'2 breakpoints, no grid) |"]
     verdict = (f"wrist {'reachable' if reach['wrist']['reachable'] else 'unreachable'}, elbow "
                f"{'reachable' if reach['elbow']['reachable'] else 'unreachable'}, shoulder "
                f"{'reachable' if reach['shoulder']['reachable'] else 'unreachable'} within IRB-1400's limits")
