@@ -1,6 +1,10 @@
 """URDF written from a `Robot` (the paper's frames 0…7 as links), and a numpy reader of any serial
 URDF chain, so that the general method (3.12)–(3.13) can run on robots outside the family.
 
+`read_urdf` validates the kinematic tree (well-formed XML, unique names, every parent defined, no
+loop, one root, finite numbers) and raises `UrdfError` (a ValueError), one line, for bad input;
+`UrdfModel.path` finds the joints between two links; `serial_chain` folds them into a `SerialChain`.
+
 Everything in a URDF is in metres; `units` converts.
 """
 from __future__ import annotations
@@ -98,67 +102,253 @@ class SerialChain:
         return ri.jacobian_from_links(self.link_matrices(q), axes=self.axes)
 
 
-def _transform(origin) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    xyz = np.zeros(3)
-    rpy = np.zeros(3)
-    if origin is not None:
-        if origin.get("xyz"):
-            xyz = np.array([float(v) for v in origin.get("xyz").split()])
-        if origin.get("rpy"):
-            rpy = np.array([float(v) for v in origin.get("rpy").split()])
+class UrdfError(ValueError):
+    """A URDF that cannot be read as a kinematic tree (bad input): malformed XML, a loop, a missing
+    parent, duplicated names, non-finite numbers, unknown frames."""
+
+
+#: The joint types of the URDF specification.
+JOINT_TYPES = ("revolute", "continuous", "prismatic", "fixed", "floating", "planar")
+
+
+@dataclass(frozen=True)
+class Joint:
+    """One <joint> of a URDF: origin (xyz [m], rpy [rad]) in the parent link, unit axis, limits
+    [rad or m] as written (None where the file gives none), and the joint it mimics, if any."""
+
+    name: str
+    kind: str
+    parent: str
+    child: str
+    xyz: np.ndarray
+    rpy: np.ndarray
+    axis: np.ndarray
+    lower: float | None
+    upper: float | None
+    has_limit: bool
+    mimic: str | None = None
+    multiplier: float = 1.0
+    offset: float = 0.0
+
+    @property
+    def origin(self) -> np.ndarray:
+        """The origin as a 4x4 transform [mm]."""
+        T = np.eye(4)
+        T[:3, :3] = rpy_matrix(self.rpy)
+        T[:3, 3] = self.xyz * MM_PER_M
+        return T
+
+
+@dataclass(frozen=True)
+class UrdfModel:
+    """The kinematic tree of a URDF (links and joints, validated by `read_urdf`)."""
+
+    name: str
+    links: tuple[str, ...]
+    joints: tuple[Joint, ...]
+    root: str
+
+    @property
+    def parent_joint(self) -> dict[str, Joint]:
+        return {j.child: j for j in self.joints}
+
+    def children(self, link: str) -> list[Joint]:
+        return [j for j in self.joints if j.parent == link]
+
+    def check_link(self, link: str, what: str) -> str:
+        if not isinstance(link, str):
+            raise UrdfError(f"{what} must be a link name, got {type(link).__name__} {link!r}")
+        if link not in self.links:
+            near = ", ".join(self.links[:12]) + (", ..." if len(self.links) > 12 else "")
+            raise UrdfError(f"{what} {link!r} is not a link of {self.name!r} (links: {near})")
+        return link
+
+    def leaves(self, below: str | None = None) -> list[str]:
+        """Links without children (under `below`, default the root), in document order."""
+        below = self.root if below is None else below
+        under = set(self.subtree(below))
+        parents = {j.parent for j in self.joints}
+        return [link for link in self.links if link in under and link not in parents]
+
+    def subtree(self, link: str) -> list[str]:
+        out, todo = [], [link]
+        while todo:
+            x = todo.pop()
+            out.append(x)
+            todo += [j.child for j in self.children(x)]
+        return out
+
+    def path(self, base: str, tip: str) -> tuple[Joint, ...]:
+        """The joints from link `base` down to link `tip`; UrdfError if `tip` is not below `base`."""
+        self.check_link(base, "base")
+        self.check_link(tip, "tip")
+        up = self.parent_joint
+        out, link = [], tip
+        while link != base:
+            if link not in up:
+                raise UrdfError(f"tip {tip!r} is not below base {base!r} in {self.name!r}")
+            out.append(up[link])
+            link = up[link].parent
+        return tuple(reversed(out))
+
+
+def _floats(text: str | None, n: int, what: str, default: tuple[float, ...]) -> np.ndarray:
+    if text is None:
+        return np.array(default, dtype=np.float64)
+    try:
+        v = np.array([float(x) for x in text.split()], dtype=np.float64)
+    except ValueError:
+        raise UrdfError(f"{what} must be {n} numbers, got {text!r}") from None
+    if v.shape != (n,):
+        raise UrdfError(f"{what} must be {n} numbers, got {text!r}")
+    if not np.all(np.isfinite(v)):
+        raise UrdfError(f"{what} has a non-finite number: {text!r}")
+    return v
+
+
+def _float(text: str | None, what: str) -> float | None:
+    if text is None:
+        return None
+    return float(_floats(text, 1, what, ())[0])
+
+
+def _joint(el, index: int) -> Joint:
+    name = el.get("name")
+    if not name:
+        raise UrdfError(f"joint #{index + 1} has no name")
+    kind = el.get("type")
+    if kind not in JOINT_TYPES:
+        raise UrdfError(f"joint {name!r} has type {kind!r}; a URDF joint is one of {', '.join(JOINT_TYPES)}")
+    links = []
+    for tag in ("parent", "child"):
+        found = el.find(tag)
+        if found is None or not found.get("link"):
+            raise UrdfError(f"joint {name!r} has no <{tag} link=...>")
+        links.append(found.get("link"))
+    origin = el.find("origin")
+    xyz = _floats(origin.get("xyz") if origin is not None else None, 3, f"joint {name!r}: origin xyz", (0.0,) * 3)
+    rpy = _floats(origin.get("rpy") if origin is not None else None, 3, f"joint {name!r}: origin rpy", (0.0,) * 3)
+    axis_el = el.find("axis")
+    axis = _floats(axis_el.get("xyz") if axis_el is not None else None, 3, f"joint {name!r}: axis", (1.0, 0.0, 0.0))
+    norm = float(np.linalg.norm(axis))
+    if kind not in ("fixed", "floating") and norm == 0:
+        raise UrdfError(f"joint {name!r}: axis {axis_el.get('xyz')!r} has zero length")
+    lim = el.find("limit")
+    lower = _float(lim.get("lower"), f"joint {name!r}: limit lower") if lim is not None else None
+    upper = _float(lim.get("upper"), f"joint {name!r}: limit upper") if lim is not None else None
+    if lower is not None and upper is not None and lower > upper:
+        raise UrdfError(f"joint {name!r}: limit lower {lower:g} > upper {upper:g}")
+    mimic = el.find("mimic")
+    mimicked = None
+    multiplier, offset = 1.0, 0.0
+    if mimic is not None:
+        mimicked = mimic.get("joint")
+        if not mimicked:
+            raise UrdfError(f"joint {name!r}: <mimic> names no joint")
+        multiplier = _float(mimic.get("multiplier"), f"joint {name!r}: mimic multiplier") or 1.0
+        offset = _float(mimic.get("offset"), f"joint {name!r}: mimic offset") or 0.0
+    return Joint(name, kind, links[0], links[1], xyz, rpy, axis / norm if norm else axis, lower, upper,
+                 lim is not None, mimicked, multiplier, offset)
+
+
+def read_urdf(urdf_text: str) -> UrdfModel:
+    """Read and validate the kinematic tree of a URDF.  UrdfError, one line, for: malformed XML, a
+    root element other than <robot>, links without names or defined twice, joints without names or
+    defined twice, an unknown joint type, a parent or child link that is not defined, a link with two
+    parent joints, a loop, more than one root link, numbers that do not parse or are not finite, a
+    zero axis, lower > upper, a mimic of a joint that does not exist."""
+    if not isinstance(urdf_text, str):
+        raise TypeError(f"urdf_text must be a str, got {type(urdf_text).__name__}")
+    try:
+        tree = ET.fromstring(urdf_text)
+    except ET.ParseError as exc:
+        raise UrdfError(f"malformed XML: {exc}") from None
+    if tree.tag != "robot":
+        raise UrdfError(f"the root element is <{tree.tag}>; a URDF has <robot>")
+    name = tree.get("name") or "robot"
+    links: list[str] = []
+    for k, el in enumerate(tree.findall("link")):
+        link = el.get("name")
+        if not link:
+            raise UrdfError(f"link #{k + 1} has no name")
+        if link in links:
+            raise UrdfError(f"link {link!r} is defined twice: link names must be unique")
+        links.append(link)
+    joints = [_joint(el, k) for k, el in enumerate(tree.findall("joint"))]
+    seen: dict[str, Joint] = {}
+    parent_of: dict[str, Joint] = {}
+    for j in joints:
+        if j.name in seen:
+            raise UrdfError(f"joint {j.name!r} is defined twice: joint names must be unique")
+        seen[j.name] = j
+        for role, link in (("parent", j.parent), ("child", j.child)):
+            if link not in links:
+                raise UrdfError(f"joint {j.name!r}: its {role} link {link!r} is not defined (a missing {role})")
+        if j.child in parent_of:
+            raise UrdfError(f"link {j.child!r} is the child of two joints, {parent_of[j.child].name!r} and "
+                            f"{j.name!r}: a URDF is a tree")
+        parent_of[j.child] = j
+    for j in joints:
+        if j.mimic is not None and j.mimic not in seen:
+            raise UrdfError(f"joint {j.name!r} mimics {j.mimic!r}, which is not a joint of the URDF")
+    for link in links:                                   # follow the parents: a revisit is a loop
+        trail, x = [link], link
+        while x in parent_of:
+            x = parent_of[x].parent
+            if x in trail:
+                loop = trail[trail.index(x):] + [x]
+                raise UrdfError(f"the joints form a loop: {' → '.join(reversed(loop))}")
+            trail.append(x)
+    roots = [link for link in links if link not in parent_of]
+    if not roots:
+        raise UrdfError("the URDF has no link without a parent (no root)")
+    if len(roots) > 1:
+        raise UrdfError(f"the URDF has {len(roots)} root links ({', '.join(roots[:6])}): a URDF is one tree")
+    return UrdfModel(name, tuple(links), tuple(joints), roots[0])
+
+
+def fixed_pose(joints: tuple[Joint, ...]) -> np.ndarray:
+    """The product of the origins of a run of joints at zero joint values, (4, 4) [mm]."""
     T = np.eye(4)
-    T[:3, :3] = rpy_matrix(rpy)
-    T[:3, 3] = xyz * MM_PER_M
-    return T, xyz, rpy
+    for j in joints:
+        T = T @ j.origin
+    return T
+
+
+def serial_chain(joints: tuple[Joint, ...], tip: str = "") -> SerialChain:
+    """The SerialChain of a path of joints (base → tip): revolute and continuous joints move, fixed
+    ones are folded; any other type raises ValueError naming it.  Limits: the file's, else ±π."""
+    names, placements, axes, lower, upper, rpys, xyzs = [], [], [], [], [], [], []
+    pending = np.eye(4)
+    for j in joints:
+        rpys.append(j.rpy)
+        xyzs.append(j.xyz)
+        if j.kind == "fixed":
+            pending = pending @ j.origin
+            continue
+        if j.kind not in ("revolute", "continuous"):
+            raise ValueError(f"joint {j.name!r} is {j.kind}: the general method here takes revolute joints only")
+        names.append(j.name)
+        placements.append(pending @ j.origin)
+        axes.append(j.axis)
+        limited = j.kind == "revolute" and j.has_limit
+        lower.append(j.lower if limited and j.lower is not None else -math.pi)
+        upper.append(j.upper if limited and j.upper is not None else math.pi)
+        pending = np.eye(4)
+    if not names:
+        raise ValueError(f"no moving joint between the root and {tip!r}")
+    return SerialChain(tuple(names), np.array(placements), np.array(axes), pending, np.array(lower),
+                       np.array(upper), np.array(rpys), np.array(xyzs))
 
 
 def parse_serial_chain(urdf_text: str, tip: str, root: str | None = None) -> SerialChain:
     """The serial chain of a URDF from `root` (default: the root link) to the link `tip`.
 
     Revolute and continuous joints move; fixed joints are folded into placements; any other joint
-    type on the path raises ValueError naming it.
+    type on the path raises ValueError naming it.  A URDF that is not a valid tree raises UrdfError.
     """
-    tree = ET.fromstring(urdf_text)
-    joints = {j.find("child").get("link"): j for j in tree.findall("joint")}
-    links = {link.get("name") for link in tree.findall("link")}
-    if tip not in links:
-        raise ValueError(f"tip link {tip!r} is not in the URDF")
-    path = []
-    link = tip
-    while link in joints and link != root:
-        j = joints[link]
-        path.append(j)
-        link = j.find("parent").get("link")
-    if root is not None and link != root:
-        raise ValueError(f"link {root!r} is not an ancestor of {tip!r}")
-    path.reverse()
-    names, placements, axes, lower, upper, rpys, xyzs = [], [], [], [], [], [], []
-    pending = np.eye(4)
-    for j in path:
-        T, xyz, rpy = _transform(j.find("origin"))
-        rpys.append(rpy)
-        xyzs.append(xyz)
-        kind = j.get("type")
-        if kind == "fixed":
-            pending = pending @ T
-            continue
-        if kind not in ("revolute", "continuous"):
-            raise ValueError(f"joint {j.get('name')!r} is {kind}: the general method here takes revolute joints only")
-        axis_el = j.find("axis")
-        u = np.array([float(v) for v in axis_el.get("xyz").split()]) if axis_el is not None else np.array([1.0, 0, 0])
-        names.append(j.get("name"))
-        placements.append(pending @ T)
-        axes.append(u / np.linalg.norm(u))
-        lim = j.find("limit")
-        lo = float(lim.get("lower", -math.pi)) if lim is not None and kind == "revolute" else -math.pi
-        hi = float(lim.get("upper", math.pi)) if lim is not None and kind == "revolute" else math.pi
-        lower.append(lo)
-        upper.append(hi)
-        pending = np.eye(4)
-    if not names:
-        raise ValueError(f"no moving joint between the root and {tip!r}")
-    return SerialChain(tuple(names), np.array(placements), np.array(axes), pending, np.array(lower),
-                       np.array(upper), np.array(rpys), np.array(xyzs))
+    model = read_urdf(urdf_text)
+    return serial_chain(model.path(model.root if root is None else root, tip), tip)
 
 
 def urdf_from_vendor_chain(chain) -> str:
