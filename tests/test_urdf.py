@@ -1,0 +1,96 @@
+"""crosscheck.urdf: the generated URDFs read back, and every kind of bad URDF named (UrdfError)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import ref_impl as ri
+from crosscheck import urdf as ur
+from ref_impl import robots as rb
+from ref_impl.tolerances import FK_ROT_ATOL, fk_atol_mm
+
+
+def _two_joint_urdf(**edits) -> str:
+    text = """<robot name="r">
+  <link name="a"/><link name="b"/><link name="c"/>
+  <joint name="j1" type="revolute"><parent link="a"/><child link="b"/>
+    <origin xyz="0 0 0.5" rpy="0 0 0"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="0" velocity="0"/></joint>
+  <joint name="j2" type="revolute"><parent link="b"/><child link="c"/>
+    <origin xyz="0.3 0 0" rpy="0 0 0"/><axis xyz="0 1 0"/><limit lower="-2" upper="2" effort="0" velocity="0"/></joint>
+</robot>"""
+    for old, new in edits.values():
+        assert old in text, old
+        text = text.replace(old, new, 1)
+    return text
+
+
+def test_generated_urdf_reads_back_as_the_robot(rng):
+    robot = ri.IRB1400
+    chain = ur.parse_serial_chain(ur.urdf_from_robot(robot), ur.END_FRAME)
+    q = rng.uniform(robot.limits_array[:, 0], robot.limits_array[:, 1], size=(200, 6))
+    err = np.abs(chain.forward_kinematics(q) - ri.forward_kinematics(robot, q))
+    assert err[:, :3, 3].max() <= 2 * fk_atol_mm(robot) and err[:, :3, :3].max() <= 2 * FK_ROT_ATOL
+    assert np.allclose(chain.lower, robot.limits_array[:, 0], rtol=0, atol=0)
+
+
+def test_model_tree_path_and_leaves():
+    text = ur.urdf_from_vendor_chain(rb.vendor_chain("kuka_kr16_2"))
+    m = ur.read_urdf(text)
+    assert m.root == "base_link" and m.leaves() == ["tool0"]
+    path = m.path("link_2", "tool0")
+    assert [j.name for j in path] == ["joint_3", "joint_4", "joint_5", "joint_6", "tool0_joint"]
+    assert m.subtree("link_5") == ["link_5", "link_6", "tool0"]
+    assert np.allclose(ur.fixed_pose(m.path("base_link", "link_1"))[:3, 3], [0, 0, 675.0])
+
+
+@pytest.mark.parametrize("edit, message", [
+    (("</robot>", ""), "malformed XML"),
+    (('<robot name="r">', '<rob name="r">'), "malformed XML"),
+    (('<link name="c"/>', '<link name="b"/>'), "link 'b' is defined twice"),
+    (('<joint name="j2"', '<joint name="j1"'), "joint 'j1' is defined twice"),
+    (('type="revolute"', 'type="hinge"'), "has type 'hinge'"),
+    (('<parent link="b"/>', '<parent link="x"/>'), "its parent link 'x' is not defined (a missing parent)"),
+    (('<child link="c"/>', '<child link="z"/>'), "its child link 'z' is not defined"),
+    (('<child link="c"/>', '<child link="b"/>'), "link 'b' is the child of two joints"),
+    (('<parent link="a"/>', '<parent link="c"/>'), "the joints form a loop"),
+    (('xyz="0.3 0 0"', 'xyz="0.3 0 inf"'), "non-finite number"),
+    (('xyz="0.3 0 0"', 'xyz="0.3 0"'), "origin xyz must be 3 numbers"),
+    (('rpy="0 0 0"', 'rpy="0 O 0"'), "origin rpy must be 3 numbers"),
+    (('<axis xyz="0 1 0"/>', '<axis xyz="0 0 0"/>'), "has zero length"),
+    (('lower="-2" upper="2"', 'lower="2" upper="-2"'), "limit lower 2 > upper -2"),
+    (('lower="-2"', 'lower="nan"'), "non-finite number"),
+    (('<limit lower="-2"', '<mimic joint="j9"/><limit lower="-2"'), "mimics 'j9', which is not a joint"),
+])
+def test_bad_urdfs_are_named(edit, message):
+    with pytest.raises(ur.UrdfError, match=message.replace("(", r"\(").replace(")", r"\)")):
+        ur.read_urdf(_two_joint_urdf(e=edit))
+
+
+def test_several_roots_and_unknown_frames():
+    with pytest.raises(ur.UrdfError, match="2 root links"):
+        ur.read_urdf(_two_joint_urdf(e=('<link name="a"/>', '<link name="a"/><link name="lonely"/>')))
+    m = ur.read_urdf(_two_joint_urdf())
+    with pytest.raises(ur.UrdfError, match="tip 'q' is not a link"):
+        m.path("a", "q")
+    with pytest.raises(ur.UrdfError, match="tip 'a' is not below base 'c'"):
+        m.path("c", "a")
+    with pytest.raises(ur.UrdfError, match="root element is <foo>"):
+        ur.read_urdf("<foo/>")
+    with pytest.raises(TypeError, match="urdf_text must be a str"):
+        ur.read_urdf(None)
+
+
+def test_mimic_and_missing_limits_are_read_as_written():
+    m = ur.read_urdf(_two_joint_urdf(e=('<limit lower="-2" upper="2" effort="0" velocity="0"/>',
+                                        '<mimic joint="j1" multiplier="-2" offset="0.5"/>')))
+    j2 = m.parent_joint["c"]
+    assert (j2.mimic, j2.multiplier, j2.offset, j2.has_limit, j2.lower) == ("j1", -2.0, 0.5, False, None)
+    chain = ur.serial_chain(m.path("a", "c"))                # the general method takes ±π where none is given
+    assert chain.lower.tolist() == [-1.0, -math.pi]
+
+
+def test_prismatic_joint_on_a_serial_chain_is_refused():
+    with pytest.raises(ValueError, match="joint 'j2' is prismatic"):
+        ur.parse_serial_chain(_two_joint_urdf(e=('name="j2" type="revolute"', 'name="j2" type="prismatic"')), "c")

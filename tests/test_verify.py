@@ -1,0 +1,393 @@
+"""crosscheck.verify on files nobody here wrote (rtb-data's ROS-Industrial xacros, example-robot-data's
+URDFs, read from the installed packages at test time), on the catalogue's vendor chains, on OPW parameter
+files and on malformed input; the CLI through `add_arguments` and `command`."""
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import io
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import rtbdata
+
+from crosscheck import arms, urdf as ur, verify as vf
+from crosscheck.libraries import pinocchio as pa
+from crosscheck.tolerances import float64_bounds
+from ref_impl import robots as rb
+from ref_impl.tolerances import FK_ROT_ATOL, jacobian_atol
+
+SEED = 20261213
+RTB = Path(rtbdata.__file__).parent / "xacro"
+KUKA = RTB / "kuka_description"
+#: rtb-data files that are in the paper's family (ROS-Industrial support packages).
+IN_FAMILY = {
+    "irb140": RTB / "abb_irb140_description/urdf/irb140.xacro",
+    "kr3r540": KUKA / "kuka_kr3/urdf/kr3r540.xacro",
+    "kr5_arc": KUKA / "kuka_kr5/urdf/kr5_arc.xacro",
+    "kr6r700sixx": KUKA / "kuka_kr6/urdf/kr6r700sixx.xacro",
+    "kr6r900sixx": KUKA / "kuka_kr6/urdf/kr6r900sixx.xacro",
+    "kr10r1100sixx": KUKA / "kuka_kr10/urdf/kr10r1100sixx.xacro",
+}
+KR6 = IN_FAMILY["kr6r700sixx"]
+#: The OPW set ROS-Industrial publishes for the KR 6 R700 sixx (moveit_opw_kinematics_plugin's README).
+KR6_OPW = """\
+opw_kinematics_geometric_parameters:
+  a1:  0.025
+  a2: -0.035
+  b:   0.000
+  c1:  0.400
+  c2:  0.315
+  c3:  0.365
+  c4:  0.080
+opw_kinematics_joint_offsets: [0.0, -1.57079632679, 0, 0, 0, 0]
+opw_kinematics_joint_sign_corrections: [-1, 1, 1, -1, 1, -1]
+"""
+
+
+def run_cli(argv: list[str]) -> tuple[int, str, str]:
+    parser = argparse.ArgumentParser(prog="crosscheck verify")
+    vf.add_arguments(parser)
+    args = parser.parse_args(argv)
+    out, err = io.StringIO(), io.StringIO()
+    code = vf.command(args, stdout=out, stderr=err)
+    return code, out.getvalue(), err.getvalue()
+
+
+def parse_error(argv: list[str], capsys) -> str:
+    parser = argparse.ArgumentParser(prog="crosscheck verify")
+    vf.add_arguments(parser)
+    with pytest.raises(SystemExit) as exc:
+        parser.parse_args(argv)
+    assert exc.value.code == 2
+    return capsys.readouterr().err
+
+
+@pytest.fixture(scope="module")
+def kr6_urdf() -> str:
+    return vf.load(KR6).urdf
+
+
+def write(tmp_path: Path, name: str, text: str) -> Path:
+    p = tmp_path / name
+    p.write_text(text, encoding="utf-8")
+    return p
+
+
+# -- in the family: the derived model reproduces the file ------------------------------------------
+
+@pytest.mark.parametrize("name", list(IN_FAMILY))
+def test_crosscheck_rtb_xacro_in_family_reproduces_the_tip_pose_in_pinocchio(name):
+    source = vf.load(IN_FAMILY[name])
+    info, fit = vf.classify_source(source)
+    assert fit.in_family, fit.reasons
+    assert source.kind is vf.SourceKind.XACRO and info.tip == "tool0" and len(info.joint_names) == 6
+    robot = fit.robot
+    model = pa.model_from_urdf(source.urdf, info.tip, joints=info.joint_names)
+    q = np.random.default_rng(SEED).uniform(info.lower, info.upper, size=(500, 6))
+    T_file = pa.forward_kinematics(model, q)
+    T = rb.vendor_flange_pose(robot, q)
+    pos = np.linalg.norm(T[:, :3, 3] - T_file[:, :3, 3], axis=1)
+    rot = np.abs(T[:, :3, :3] - T_file[:, :3, :3]).max(axis=(1, 2))
+    pos_bound, rot_bound = vf.pose_bounds(robot, fit)
+    assert pos.max() <= vf.POSE_TARGET_MM, f"max {pos.max():.3g} mm at q = {q[np.argmax(pos)]}"
+    assert pos.max() <= pos_bound + float64_bounds(robot.reach_mm).fk_atol_mm      # the derived bound, too
+    assert rot.max() <= rot_bound + FK_ROT_ATOL
+    # the body Jacobian of the file's tip = ⁶J₆ through the joint map and the tool's adjoint
+    J = pa.jacobian(model, q[:100])
+    ja = jacobian_atol(robot)
+    atol = 3 * ja + 2 * ja[3:4] * np.linalg.norm(np.asarray(robot.tool)[:3, 3])
+    assert np.all(np.abs(J - rb.vendor_flange_jacobian(robot, q[:100])) <= atol)
+
+
+def test_the_kr6_xacro_and_its_opw_file_give_the_same_robot(tmp_path):
+    from_urdf = vf.classify_source(vf.load(KR6))[1].robot
+    from_opw = vf.classify_source(vf.load(write(tmp_path, "opw_parameters_kr6r700sixx.yaml", KR6_OPW)))[1].robot
+    for k in ("l1", "l2", "l3", "lambda1", "lambda4", "lambda6"):
+        assert getattr(from_opw, k) == pytest.approx(getattr(from_urdf, k), abs=rb.GEOMETRY_ATOL)
+    assert from_opw.joint_signs == from_urdf.joint_signs                 # the same controller joint values q
+    # the file writes π/2 as 1.57079632679 (5·10⁻¹² rad short)
+    assert np.allclose(from_opw.joint_offsets, from_urdf.joint_offsets, rtol=0, atol=rb.GEOMETRY_ATOL_RAD)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", list(IN_FAMILY))
+def test_crosscheck_verify_every_check_agrees_on_rtb_xacros(name):
+    result = vf.verify(IN_FAMILY[name], n=100, seed=SEED)
+    assert result.status is vf.Status.AGREES, result.failures
+    assert [c.name for c in result.checks] == ["pose", "crosscheck", "proofs", "loci", "ik"]
+    assert all(c.ok and c.compared > 0 for c in result.checks)
+    assert result.checks[0].figures["position_max_mm"] <= vf.POSE_TARGET_MM
+
+
+# -- outside the family: exit 3 with the reason ----------------------------------------------------
+
+def findings(result_or_fit) -> dict:
+    fit = getattr(result_or_fit, "fit", result_or_fit)
+    return {f.condition: f for f in fit.findings}
+
+
+def test_kr210_of_rtb_data_has_a_lateral_offset():
+    # rtb-data's KR 210 L150 is a CAD export, not the ROS-Industrial one: the joint origins put axis 1 at
+    # y = 0.97586 mm and the forearm at y = 0.97586 − 37.476 − 147.5 + 184.0 = −0.00014 mm, so the wrist
+    # centre sits 0.976 mm beside the J1–J2 plane: outside the family (a real KR 210 has none)
+    info, fit = vf.classify_source(vf.load(KUKA / "kuka_kr210/urdf/kr210l150.xacro"))
+    assert fit.reasons == ("lateral offset 0.976 mm between the J1–J2 plane and the wrist centre",)
+    assert findings(fit)[rb.Condition.NO_LATERAL_OFFSET].measured == pytest.approx(0.97600, abs=1e-4)
+
+
+@pytest.mark.parametrize("path, tip, reasons", [
+    (KUKA / "kuka_lbr_iiwa/urdf/lbr_iiwa_14_r820.xacro", None,
+     ["7 moving joints between base and tip (7 revolute): the paper's family has six revolute joints"]),
+    # Puma 560: l2_2 + l3_2 + l4_4y = 142.24 + 25.4 − 38.1 mm between the shoulder plane and the wrist
+    (RTB / "unimation_puma560_description/urdf/puma560_robot.urdf.xacro", None,
+     ["lateral offset 129.5 mm between the J1–J2 plane and the wrist centre"]),
+    (KUKA / "kuka_kr210/urdf/kr210l150.xacro", None,
+     ["lateral offset 0.976 mm between the J1–J2 plane and the wrist centre"]),
+], ids=["lbr_iiwa", "puma560", "kr210l150"])
+def test_rtb_xacros_outside_the_family_exit_3_with_the_reason(path, tip, reasons):
+    code, out, err = run_cli([str(path), "--n", "10"])
+    assert code == 3
+    assert [line.strip()[2:] for line in out.splitlines() if line.startswith("  - ")] == reasons
+
+
+def test_ur5_is_refused_with_every_reason(tmp_path):
+    p = write(tmp_path, "ur5.urdf", arms.urdf_text("ur5"))
+    result = vf.verify(p, n=10)
+    assert result.status is vf.Status.OUT_OF_FAMILY and not result.checks
+    f = findings(result)
+    # UR5 DH: axes 2, 3, 4 parallel; d5 = 94.65 mm between the axes 5 and 6 crossings; d4 = 109.15 mm
+    assert [x.condition for x in result.fit.findings if not x.ok] == [
+        rb.Condition.J3_PERP_J4, rb.Condition.AXIS6_THROUGH_CENTRE, rb.Condition.NO_LATERAL_OFFSET]
+    assert f[rb.Condition.J3_PERP_J4].measured == pytest.approx(0.0, abs=1e-9)
+    assert f[rb.Condition.AXIS6_THROUGH_CENTRE].measured == pytest.approx(94.65, abs=rb.GEOMETRY_ATOL)
+    assert f[rb.Condition.NO_LATERAL_OFFSET].measured == pytest.approx(109.15, abs=rb.GEOMETRY_ATOL)
+    code, out, _ = run_cli([str(p), "--n", "10"])
+    assert code == 3 and "axes 3 and 4 are not perpendicular: they make 0°" in out
+    assert "wrist axis 6 misses the wrist centre by 94.6" in out and "lateral offset 109.1" in out
+
+
+def test_panda_is_refused_for_its_seven_joints(tmp_path):
+    p = write(tmp_path, "panda.urdf", arms.urdf_text("panda"))
+    code, out, _ = run_cli([str(p), "--tip", arms.ARMS["panda"]])
+    assert code == 3 and "7 moving joints between base and tip (7 revolute)" in out
+    code, _, err = run_cli([str(p)])                                  # three leaves, no tool0
+    assert code == 2 and "give --tip" in err and "panda_leftfinger" in err
+
+
+# -- the catalogue's vendor chains through verify ---------------------------------------------------
+
+@pytest.mark.parametrize("name", [c.name for c in rb.VENDOR_CHAINS])
+def test_crosscheck_every_vendor_chain_through_verify_agrees_with_the_catalogue(name, tmp_path):
+    chain = rb.vendor_chain(name)
+    entry = rb.catalogue()[name]
+    source = vf.load(write(tmp_path, f"{name}.urdf", ur.urdf_from_vendor_chain(chain)))
+    info, fit = vf.classify_source(source)
+    assert fit.in_family and info.tip == "tool0"
+    r = fit.robot
+    eps = np.finfo(float).eps
+    for k in ("l1", "l2", "l3", "lambda1", "lambda4", "lambda6"):
+        assert getattr(r, k) == pytest.approx(getattr(entry, k), abs=48 * eps * entry.reach_mm)
+    assert r.joint_signs == entry.joint_signs
+    assert np.allclose(r.joint_offsets, entry.joint_offsets, rtol=0, atol=8 * eps * math.pi)
+    assert np.allclose(r.limits, entry.limits, rtol=0, atol=8 * eps * 4 * math.pi)
+    assert np.allclose(r.base, entry.base, rtol=0, atol=48 * eps * entry.reach_mm)
+    assert np.allclose(r.tool, entry.tool, rtol=0, atol=48 * eps * entry.reach_mm)
+    pose = vf._pose_check(source, info, fit, 200, np.random.default_rng(SEED), ("pinocchio",))
+    assert pose.ok and pose.figures["position_max_mm"] <= vf.POSE_TARGET_MM, pose.failures
+
+
+# -- OPW parameter files ---------------------------------------------------------------------------
+
+def test_opw_file_in_the_family_and_its_stated_joint_map(tmp_path):
+    p = write(tmp_path, "opw_parameters_kr6r700sixx.yaml", KR6_OPW)
+    source = vf.load(p)
+    assert source.kind is vf.SourceKind.OPW and source.name == "kr6r700sixx"
+    info, fit = vf.classify_source(source)
+    direct = rb.robot_from_opw(source.opw)
+    assert (direct.l1, direct.l2, direct.l3, direct.lambda1, direct.lambda4, direct.lambda6) == pytest.approx(
+        (25.0, 315.0, 35.0, 400.0, 365.0, 80.0))
+    assert fit.robot.joint_signs == direct.joint_signs
+    pose = vf._pose_check(source, info, fit, 300, np.random.default_rng(SEED), None)
+    assert pose.ok and pose.figures["position_max_mm"] <= vf.POSE_TARGET_MM
+    assert pose.figures["dh_direct_map_max_diff_mm"] <= 48 * np.finfo(float).eps * fit.robot.reach_mm
+
+
+def test_opw_file_with_b_is_outside_with_a_lateral_offset(tmp_path):
+    p = write(tmp_path, "opw_parameters_x.yaml", KR6_OPW.replace("b:   0.000", "b:   0.040"))
+    code, out, _ = run_cli([str(p)])
+    assert code == 3 and "lateral offset 40.0 mm between the J1–J2 plane and the wrist centre" in out
+
+
+def test_opw_file_nested_with_rosparam_degrees(tmp_path):
+    nested = "manipulator:\n  kinematics_solver: x\n" + "".join("  " + line + "\n" for line in KR6_OPW.splitlines())
+    nested = nested.replace("[0.0, -1.57079632679, 0, 0, 0, 0]", "[0.0, deg(-90), 0, 0, 0, 0]")
+    params = vf.read_opw_yaml(nested)
+    assert params.offsets[1] == -math.pi / 2 and params.c3 == 0.365
+
+
+@pytest.mark.parametrize("text, message", [
+    ("a: [1, 2", "malformed YAML"),
+    ("foo: 1\n", "no opw_kinematics_geometric_parameters"),
+    (KR6_OPW.replace("  c4:  0.080\n", ""), "lacks c4"),
+    (KR6_OPW.replace("0.365", ".nan"), "c3 must be finite"),
+    (KR6_OPW.replace("[-1, 1, 1, -1, 1, -1]", "[-1, 1, 1, -1, 1]"), "must be a list of 6 numbers"),
+    (KR6_OPW.replace("[-1, 1, 1, -1, 1, -1]", "[-1, 1, 2, -1, 1, -1]"), "must each be +1 or -1"),
+    (KR6_OPW.replace("-1.57079632679", "'import os'"), "must be a number"),
+])
+def test_malformed_opw_files_exit_2(tmp_path, text, message):
+    code, _, err = run_cli([str(write(tmp_path, "opw_parameters_bad.yaml", text))])
+    assert code == 2 and message in err and err.count("\n") == 1 and "Traceback" not in err
+
+
+# -- malformed URDFs: each its exit status and message -----------------------------------------------
+
+def _edit(text: str, old: str, new: str) -> str:
+    assert old in text, old
+    return text.replace(old, new, 1)
+
+
+def _joint(text: str, name: str) -> str:
+    start = text.index(f'<joint name="{name}"')
+    return text[start:text.index("</joint>", start) + len("</joint>")]
+
+
+@pytest.mark.parametrize("case, code, message", [
+    ("truncated", 2, "malformed XML"),
+    ("mimic", 3, "joint 3 (joint_a3) mimics 'joint_a2': a coupled angle"),
+    ("prismatic", 3, "joint 3 (joint_a3) is prismatic: the paper's family has six revolute joints"),
+    ("continuous", 2, "joint 'joint_a6' is continuous, without limits"),
+    ("duplicate_link", 2, "link 'link_3' is defined twice"),
+    ("loop", 2, "the joints form a loop"),
+    ("missing_parent", 2, "its parent link 'nowhere' is not defined (a missing parent)"),
+    ("nan", 2, "non-finite number"),
+    ("no_limit", 2, "revolute joint 'joint_a5' has no <limit"),
+    ("bad_number", 2, "origin xyz must be 3 numbers"),
+])
+def test_malformed_urdf_exit_status_and_message(kr6_urdf, tmp_path, case, code, message):
+    t = kr6_urdf
+    j3, j5 = _joint(t, "joint_a3"), _joint(t, "joint_a5")
+    text = {
+        "truncated": t[: len(t) // 2],
+        "mimic": _edit(t, j3, j3.replace("</joint>", '<mimic joint="joint_a2"/></joint>')),
+        "prismatic": _edit(t, j3, j3.replace('type="revolute"', 'type="prismatic"')),
+        "continuous": _edit(t, 'name="joint_a6" type="revolute"', 'name="joint_a6" type="continuous"'),
+        "duplicate_link": _edit(t, '<link name="link_4"', '<link name="link_3"'),
+        "loop": _edit(t, j3, j3.replace('<parent link="link_2"/>', '<parent link="link_6"/>')),
+        "missing_parent": _edit(t, j3, j3.replace('<parent link="link_2"/>', '<parent link="nowhere"/>')),
+        "nan": _edit(t, j3, j3.replace('xyz="0.315 0 0"', 'xyz="0.315 nan 0"')),
+        "no_limit": _edit(t, j5, j5[: j5.index("<limit")] + j5[j5.index("/>", j5.index("<limit")) + 2:]),
+        "bad_number": _edit(t, j3, j3.replace('xyz="0.315 0 0"', 'xyz="0.315,0,0"')),
+    }[case]
+    code_, out, err = run_cli([str(write(tmp_path, f"{case}.urdf", text)), "--n", "10"])
+    assert code_ == code
+    if code == 2:
+        assert message in err and err.count("\n") == 1 and "Traceback" not in err
+    else:
+        assert message in out
+
+
+def test_input_errors_exit_2(kr6_urdf, tmp_path):
+    good = write(tmp_path, "kr6.urdf", kr6_urdf)
+    for argv, message in ([[str(tmp_path / "missing.urdf")], "no such file"],
+                          [[str(good), "--tip", "flange9"], "--tip 'flange9' is not a link"],
+                          [[str(good), "--base", "link_3", "--tip", "link_1"], "tip 'link_1' is not below base 'link_3'"],
+                          [[str(good), "--tip", "base"], "no moving joint between 'base_link' and 'base'"],
+                          [[str(KR6), "--package-path", str(tmp_path / "nope")], "not a folder"],
+                          [[str(good), "--xacro-arg", "a:=1"], "plain URDF"]):
+        code, _, err = run_cli(argv)
+        assert code == 2 and message in err and err.count("\n") == 1, (argv, err)
+
+
+def test_cli_argument_errors_exit_2_before_any_work(capsys):
+    assert "--n must be in [1, 1000000]" in parse_error([str(KR6), "--n", "0"], capsys)
+    assert "--seed must be ≥ 0" in parse_error([str(KR6), "--seed", "-1"], capsys)
+    assert "name:=value" in parse_error([str(KR6), "--xacro-arg", "novalue"], capsys)
+    assert "libraries must be among" in parse_error([str(KR6), "--libraries", "foo"], capsys)
+    assert "at least one library" in parse_error([str(KR6), "--libraries", ","], capsys)
+
+
+def test_verify_argument_types():
+    with pytest.raises(TypeError, match="n must be an int"):
+        vf.verify(KR6, n=2.5)
+    with pytest.raises(ValueError, match="seed must be in"):
+        vf.verify(KR6, seed=-1)
+    with pytest.raises(TypeError, match="tip must be a link name"):
+        vf.verify(KR6, tip=3)
+    with pytest.raises(TypeError, match="path_or_text"):
+        vf.load(42)
+
+
+# -- the CLI, the JSON and the report ---------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def kr6_json(tmp_path_factory):
+    out = tmp_path_factory.mktemp("verify")
+    code, text, err = run_cli([str(KR6), "--n", "60", "--json", "--out", str(out)])
+    return code, json.loads(text), out, err
+
+
+@pytest.mark.slow
+def test_crosscheck_cli_json_object_of_an_in_family_file(kr6_json):
+    code, obj, out, err = kr6_json
+    assert code == 0 and err == ""
+    assert obj["in_family"] is True and obj["reasons"] == [] and obj["ok"] is True and obj["status"] == 0
+    assert obj["dh"] == pytest.approx({"l1": 25.0, "l2": 315.0, "l3": 35.0, "lambda1": 400.0, "lambda4": 365.0,
+                                       "lambda6": 80.0})
+    assert len(obj["joint_signs"]) == 6 and len(obj["joint_offsets"]) == 6
+    assert np.array(obj["base"]).shape == (4, 4) and np.array(obj["tool"]).shape == (4, 4)
+    assert np.array(obj["limits"]).shape == (6, 2)
+    assert [c["name"] for c in obj["checks"]] == ["pose", "crosscheck", "proofs", "loci", "ik"]
+    assert all(c["ok"] and c["compared"] > 0 for c in obj["checks"])
+    report = Path(obj["report"])
+    assert report == out / "verify.md" and report.is_file()
+    text = report.read_text(encoding="utf-8")
+    assert "**Verdict: in the paper's family; every check agrees** (exit status 0)" in text
+    assert (out / "figures" / "sign_map.png").is_file() and (out / "figures" / "near_singular.png").is_file()
+    assert json.loads((out / "verify.json").read_text(encoding="utf-8"))["checks"] == obj["checks"]
+
+
+@pytest.mark.slow
+def test_crosscheck_same_seed_same_report(kr6_json, tmp_path):
+    _, obj, out, _ = kr6_json
+    code, text, _ = run_cli([str(KR6), "--n", "60", "--json", "--out", str(tmp_path)])
+    again = json.loads(text)
+    assert code == 0 and {k: v for k, v in again.items() if k != "report"} == {
+        k: v for k, v in obj.items() if k != "report"}
+    assert (tmp_path / "verify.md").read_text(encoding="utf-8") == (out / "verify.md").read_text(encoding="utf-8")
+
+
+def test_a_wrong_model_is_caught_by_the_pose_check():
+    source = vf.load(KR6)
+    info, fit = vf.classify_source(source)
+    for delta in (1e-6, -1e-6):                        # 1 nm on l2: far above the bound, far below any print
+        wrong = dataclasses.replace(fit, robot=dataclasses.replace(fit.robot, l2=fit.robot.l2 + delta))
+        check = vf._pose_check(source, info, wrong, 50, np.random.default_rng(SEED), ("pinocchio",))
+        assert not check.ok and "tip pose off by" in check.failures[0]
+
+
+def test_a_wrong_model_exits_1_naming_the_check(monkeypatch, tmp_path):
+    real = rb.classify
+
+    def off_by_a_micron(*args, **kwargs):
+        fit = real(*args, **kwargs)
+        return dataclasses.replace(fit, robot=dataclasses.replace(fit.robot, lambda4=fit.robot.lambda4 + 1e-3))
+
+    monkeypatch.setattr(vf.rb, "classify", off_by_a_micron)
+    monkeypatch.setattr(vf, "_crosscheck_check", lambda *a: (vf.Check("crosscheck", True, 1, "skipped"), None))
+    monkeypatch.setattr(vf, "_proofs_check", lambda robot: vf.Check("proofs", True, 1, "skipped"))
+    monkeypatch.setattr(vf, "_ik_check", lambda robot: vf.Check("ik", True, 1, "skipped"))
+    code, out, err = run_cli([str(KR6), "--n", "20", "--out", str(tmp_path), "--libraries", "pinocchio"])
+    assert code == 1 and "FAILED pose: pinocchio urdf: tip pose off by" in err
+    assert "**Verdict: in the paper's family; a check DISAGREES" in (tmp_path / "verify.md").read_text(encoding="utf-8")
+
+
+def test_an_out_of_family_verdict_compared_nothing_and_is_not_ok():
+    result = vf.verify(RTB / "unimation_puma560_description/urdf/puma560_robot.urdf.xacro")
+    assert not result.ok and result.checks == () and result.failures == ()
+    obj = result.to_json()
+    assert obj["in_family"] is False and obj["dh"] is None and obj["status"] == 3
+    assert obj["reasons"] == list(result.reasons) and json.dumps(obj)
