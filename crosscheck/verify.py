@@ -41,7 +41,7 @@ import numpy as np
 
 import ref_impl as ri
 from ref_impl import robots as rb
-from ref_impl.tolerances import CHAIN_REL, FK_ROT_ATOL, RANK_RTOL, fk_atol_mm, jacobian_atol
+from ref_impl.tolerances import FK_ROT_ATOL, RANK_RTOL, fk_atol_mm, jacobian_atol
 
 from . import libraries as lib
 from . import samples as smp
@@ -517,9 +517,9 @@ def _pose_check(source: Source, info: ChainInfo, fit: rb.FamilyFit, n: int, rng:
     details = ["| witness | max \\|Δp\\| [mm] | bound [mm] | max \\|ΔR\\| | bound | Jacobian error / bound |",
                "|---|---|---|---|---|---|"]
     for r in rows:
+        jr = f"{r['jacobian_ratio_max']:.3g}" if "jacobian_ratio_max" in r else "—"
         details.append(f"| {r['witness']} | {r['position_max_mm']:.3g} | {r['position_bound_mm']:.3g} | "
-                       f"{r['rotation_max']:.3g} | {r['rotation_bound']:.3g} | "
-                       f"{r.get('jacobian_ratio_max', math.nan):.3g} |")
+                       f"{r['rotation_max']:.3g} | {r['rotation_bound']:.3g} | {jr} |")
     return Check("pose", not failures, compared, summary, figures, tuple(failures), "\n".join(details) + "\n")
 
 
@@ -795,24 +795,18 @@ def write_report(result: VerifyResult, out_dir: str | Path | None = None) -> Pat
 
 # -- command line -------------------------------------------------------------------------------
 
-def _positive_n(text: str) -> int:
-    try:
-        n = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"--n must be an integer, got {text!r}") from None
-    if not 1 <= n <= MAX_N:
-        raise argparse.ArgumentTypeError(f"--n must be in [1, {MAX_N}], got {n}")
-    return n
-
-
-def _seed(text: str) -> int:
-    try:
-        s = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"--seed must be an integer, got {text!r}") from None
-    if s < 0:
-        raise argparse.ArgumentTypeError(f"--seed must be ≥ 0, got {s}")
-    return s
+def _int_in(option: str, lo: int, hi: int | None):
+    """An argparse type: an integer in [lo, hi] (hi None: no upper bound)."""
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{option} must be an integer, got {text!r}") from None
+        if value < lo or (hi is not None and value > hi):
+            raise argparse.ArgumentTypeError(f"{option} must be in [{lo}, {hi}], got {value}" if hi is not None
+                                             else f"{option} must be ≥ {lo}, got {value}")
+        return value
+    return parse
 
 
 def _xacro_arg(text: str) -> str:
@@ -835,9 +829,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     parser.add_argument("path", metavar="PATH", help="a URDF, a xacro, or a ROS-Industrial opw_parameters_*.yaml")
     parser.add_argument("--tip", default=None, help="tip link (default: tool0 if present, else the single leaf)")
     parser.add_argument("--base", default=None, help="base link (default: the root link)")
-    parser.add_argument("--n", type=_positive_n, default=DEFAULT_N,
+    parser.add_argument("--n", type=_int_in("--n", 1, MAX_N), default=DEFAULT_N,
                         help=f"random configurations (default {DEFAULT_N}, at most {MAX_N})")
-    parser.add_argument("--seed", type=_seed, default=DEFAULT_SEED, help=f"seed (default {DEFAULT_SEED})")
+    parser.add_argument("--seed", type=_int_in("--seed", 0, None), default=DEFAULT_SEED, help=f"seed (default {DEFAULT_SEED})")
     parser.add_argument("--out", type=Path, default=None, help="report folder (default ./verify-<robot name>/)")
     parser.add_argument("--json", action="store_true", help="print one JSON object on stdout")
     parser.add_argument("--xacro-arg", dest="xacro_args", action="append", type=_xacro_arg, default=[],

@@ -18,9 +18,11 @@ from crosscheck import arms, urdf as ur, verify as vf
 from crosscheck.libraries import pinocchio as pa
 from crosscheck.tolerances import float64_bounds
 from ref_impl import robots as rb
-from ref_impl.tolerances import FK_ROT_ATOL, jacobian_atol
+from ref_impl.tolerances import CHAIN_REL, FK_ROT_ATOL, fk_atol_mm, jacobian_atol, root_atol_rad
 
 SEED = 20261213
+#: Rounding of a length summed from URDF offsets of ≤ 1 m: CHAIN_REL × 1000 mm.
+SUM_ATOL_MM = CHAIN_REL * 1000.0
 RTB = Path(rtbdata.__file__).parent / "xacro"
 KUKA = RTB / "kuka_description"
 #: rtb-data files that are in the paper's family (ROS-Industrial support packages).
@@ -107,10 +109,10 @@ def test_the_kr6_xacro_and_its_opw_file_give_the_same_robot(tmp_path):
     from_urdf = vf.classify_source(vf.load(KR6))[1].robot
     from_opw = vf.classify_source(vf.load(write(tmp_path, "opw_parameters_kr6r700sixx.yaml", KR6_OPW)))[1].robot
     for k in ("l1", "l2", "l3", "lambda1", "lambda4", "lambda6"):
-        assert getattr(from_opw, k) == pytest.approx(getattr(from_urdf, k), abs=rb.GEOMETRY_ATOL)
+        assert getattr(from_opw, k) == pytest.approx(getattr(from_urdf, k), abs=SUM_ATOL_MM)
     assert from_opw.joint_signs == from_urdf.joint_signs                 # the same controller joint values q
-    # the file writes π/2 as 1.57079632679 (5·10⁻¹² rad short)
-    assert np.allclose(from_opw.joint_offsets, from_urdf.joint_offsets, rtol=0, atol=rb.GEOMETRY_ATOL_RAD)
+    written = abs(1.57079632679 - math.pi / 2)                           # the OPW file's π/2, 5·10⁻¹² rad short
+    assert np.allclose(from_opw.joint_offsets, from_urdf.joint_offsets, rtol=0, atol=written + root_atol_rad())
 
 
 @pytest.mark.slow
@@ -136,7 +138,8 @@ def test_kr210_of_rtb_data_has_a_lateral_offset():
     # centre sits 0.976 mm beside the J1–J2 plane: outside the family (a real KR 210 has none)
     info, fit = vf.classify_source(vf.load(KUKA / "kuka_kr210/urdf/kr210l150.xacro"))
     assert fit.reasons == ("lateral offset 0.976 mm between the J1–J2 plane and the wrist centre",)
-    assert findings(fit)[rb.Condition.NO_LATERAL_OFFSET].measured == pytest.approx(0.97600, abs=1e-4)
+    expected = 37.476 + 147.5 - 184.0
+    assert findings(fit)[rb.Condition.NO_LATERAL_OFFSET].measured == pytest.approx(expected, abs=SUM_ATOL_MM)
 
 
 @pytest.mark.parametrize("path, tip, reasons", [
@@ -162,7 +165,7 @@ def test_ur5_is_refused_with_every_reason(tmp_path):
     # UR5 DH: axes 2, 3, 4 parallel; d5 = 94.65 mm between the axes 5 and 6 crossings; d4 = 109.15 mm
     assert [x.condition for x in result.fit.findings if not x.ok] == [
         rb.Condition.J3_PERP_J4, rb.Condition.AXIS6_THROUGH_CENTRE, rb.Condition.NO_LATERAL_OFFSET]
-    assert f[rb.Condition.J3_PERP_J4].measured == pytest.approx(0.0, abs=1e-9)
+    assert f[rb.Condition.J3_PERP_J4].measured <= math.degrees(rb.GEOMETRY_ATOL_RAD)
     assert f[rb.Condition.AXIS6_THROUGH_CENTRE].measured == pytest.approx(94.65, abs=rb.GEOMETRY_ATOL)
     assert f[rb.Condition.NO_LATERAL_OFFSET].measured == pytest.approx(109.15, abs=rb.GEOMETRY_ATOL)
     code, out, _ = run_cli([str(p), "--n", "10"])
@@ -188,14 +191,13 @@ def test_crosscheck_every_vendor_chain_through_verify_agrees_with_the_catalogue(
     info, fit = vf.classify_source(source)
     assert fit.in_family and info.tip == "tool0"
     r = fit.robot
-    eps = np.finfo(float).eps
     for k in ("l1", "l2", "l3", "lambda1", "lambda4", "lambda6"):
-        assert getattr(r, k) == pytest.approx(getattr(entry, k), abs=48 * eps * entry.reach_mm)
+        assert getattr(r, k) == pytest.approx(getattr(entry, k), abs=fk_atol_mm(entry))
     assert r.joint_signs == entry.joint_signs
-    assert np.allclose(r.joint_offsets, entry.joint_offsets, rtol=0, atol=8 * eps * math.pi)
-    assert np.allclose(r.limits, entry.limits, rtol=0, atol=8 * eps * 4 * math.pi)
-    assert np.allclose(r.base, entry.base, rtol=0, atol=48 * eps * entry.reach_mm)
-    assert np.allclose(r.tool, entry.tool, rtol=0, atol=48 * eps * entry.reach_mm)
+    assert np.allclose(r.joint_offsets, entry.joint_offsets, rtol=0, atol=root_atol_rad())
+    assert np.allclose(r.limits, entry.limits, rtol=0, atol=root_atol_rad(4 * math.pi))
+    assert np.allclose(r.base, entry.base, rtol=0, atol=fk_atol_mm(entry))
+    assert np.allclose(r.tool, entry.tool, rtol=0, atol=fk_atol_mm(entry))
     pose = vf._pose_check(source, info, fit, 200, np.random.default_rng(SEED), ("pinocchio",))
     assert pose.ok and pose.figures["position_max_mm"] <= vf.POSE_TARGET_MM, pose.failures
 
@@ -209,11 +211,11 @@ def test_opw_file_in_the_family_and_its_stated_joint_map(tmp_path):
     info, fit = vf.classify_source(source)
     direct = rb.robot_from_opw(source.opw)
     assert (direct.l1, direct.l2, direct.l3, direct.lambda1, direct.lambda4, direct.lambda6) == pytest.approx(
-        (25.0, 315.0, 35.0, 400.0, 365.0, 80.0))
+        (25.0, 315.0, 35.0, 400.0, 365.0, 80.0), abs=fk_atol_mm(direct))         # a1, c2, −a2, c1, c3, c4
     assert fit.robot.joint_signs == direct.joint_signs
     pose = vf._pose_check(source, info, fit, 300, np.random.default_rng(SEED), None)
     assert pose.ok and pose.figures["position_max_mm"] <= vf.POSE_TARGET_MM
-    assert pose.figures["dh_direct_map_max_diff_mm"] <= 48 * np.finfo(float).eps * fit.robot.reach_mm
+    assert pose.figures["dh_direct_map_max_diff_mm"] <= fk_atol_mm(fit.robot)
 
 
 def test_opw_file_with_b_is_outside_with_a_lateral_offset(tmp_path):
@@ -336,7 +338,7 @@ def test_crosscheck_cli_json_object_of_an_in_family_file(kr6_json):
     assert code == 0 and err == ""
     assert obj["in_family"] is True and obj["reasons"] == [] and obj["ok"] is True and obj["status"] == 0
     assert obj["dh"] == pytest.approx({"l1": 25.0, "l2": 315.0, "l3": 35.0, "lambda1": 400.0, "lambda4": 365.0,
-                                       "lambda6": 80.0})
+                                       "lambda6": 80.0}, abs=SUM_ATOL_MM)             # the xacro's origins
     assert len(obj["joint_signs"]) == 6 and len(obj["joint_offsets"]) == 6
     assert np.array(obj["base"]).shape == (4, 4) and np.array(obj["tool"]).shape == (4, 4)
     assert np.array(obj["limits"]).shape == (6, 2)
@@ -363,7 +365,7 @@ def test_crosscheck_same_seed_same_report(kr6_json, tmp_path):
 def test_a_wrong_model_is_caught_by_the_pose_check():
     source = vf.load(KR6)
     info, fit = vf.classify_source(source)
-    for delta in (1e-6, -1e-6):                        # 1 nm on l2: far above the bound, far below any print
+    for delta in (vf.POSE_TARGET_MM, -vf.POSE_TARGET_MM):     # 1 nm on l2: above the bound, below any print
         wrong = dataclasses.replace(fit, robot=dataclasses.replace(fit.robot, l2=fit.robot.l2 + delta))
         check = vf._pose_check(source, info, wrong, 50, np.random.default_rng(SEED), ("pinocchio",))
         assert not check.ok and "tip pose off by" in check.failures[0]
@@ -374,7 +376,7 @@ def test_a_wrong_model_exits_1_naming_the_check(monkeypatch, tmp_path):
 
     def off_by_a_micron(*args, **kwargs):
         fit = real(*args, **kwargs)
-        return dataclasses.replace(fit, robot=dataclasses.replace(fit.robot, lambda4=fit.robot.lambda4 + 1e-3))
+        return dataclasses.replace(fit, robot=dataclasses.replace(fit.robot, lambda4=fit.robot.lambda4 + rb.GEOMETRY_ATOL))
 
     monkeypatch.setattr(vf.rb, "classify", off_by_a_micron)
     monkeypatch.setattr(vf, "_crosscheck_check", lambda *a: (vf.Check("crosscheck", True, 1, "skipped"), None))
