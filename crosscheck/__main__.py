@@ -4,9 +4,11 @@
   crosscheck  compare ref_impl with every installed library; exit 1 naming any disagreement
   prove       SymPy proofs of the printed closed forms, and the errata
   ik          Section 5's guarded iteration against plain, DLS and SVD on LIN motions
+  verify      is the robot of a URDF, xacro or OPW parameter file in the paper's family? every check
 
 Exit status: 0 all checks agree; 1 a check of the suite failed (each printed as FAILED …); 2 bad
-usage or a missing extra (one line, `crosscheck: error: …`).  Claims of the paper that do not
+usage, bad input or a missing extra (one line, `crosscheck: error: …`); 3 (verify) the robot is
+not in the paper's family (the reasons printed).  Claims of the paper that do not
 hold are findings in the reports, not failures.  `--help` and `--version` need numpy only.
 """
 from __future__ import annotations
@@ -22,6 +24,7 @@ from pathlib import Path
 import ref_impl as ri
 
 from . import arms, libraries
+from . import verify as verify_cmd
 
 ROBOTS = ri.robots.catalogue()
 DISTRIBUTION = "szkodny-dk-verify"
@@ -31,6 +34,7 @@ NEEDS = {
     "crosscheck": ("crosscheck", ("example_robot_data",)),
     "prove": ("crosscheck", ("sympy",)),
     "ik": ("crosscheck", ()),
+    "verify": ("crosscheck", ("pinocchio", "sympy", "matplotlib", "xacrodoc", "yaml")),
 }
 #: The largest --n (as compare.MAX_N_RANDOM, stated here so that --help needs numpy only).
 MAX_N = 10 ** 6
@@ -171,6 +175,9 @@ def build_parser() -> argparse.ArgumentParser:
                     help="symbolic lengths (default) or a robot's exact values")
     ikp = sub.add_parser("ik", help="Section 5: the guarded IK against the baselines on singular and random LINs")
     ikp.add_argument("--robot", choices=sorted(ROBOTS), default="irb1400")
+    vp = sub.add_parser("verify", help="is the robot of a URDF, xacro or OPW file in the paper's family? "
+                                       "every check, a report in ./verify-<name>/")
+    verify_cmd.add_arguments(vp)
     return parser
 
 
@@ -189,7 +196,8 @@ def main(argv: list[str] | None = None) -> int:
             parser.error("no library is installed: pip install 'szkodny-dk-verify[crosscheck]'")
     else:
         _require(parser, args.command)
-    return {"report": _cmd_report, "crosscheck": _cmd_crosscheck, "prove": _cmd_prove, "ik": _cmd_ik}[args.command](args)
+    return {"report": _cmd_report, "crosscheck": _cmd_crosscheck, "prove": _cmd_prove, "ik": _cmd_ik,
+            "verify": verify_cmd.command}[args.command](args)
 
 
 if __name__ == "__main__":

@@ -97,6 +97,23 @@ def chains(robot: ri.Robot) -> list[Chain]:
     return [chain_from_urdf(urdf_from_robot(robot)), chain_exact(robot)]
 
 
+#: Threads torch may use inside the adapter's batched calls: one.  The batches here are small
+#: (≤ 10⁴ samples of 6×6), where torch's intra-op threads cost more than they save on two cores
+#: (measured: one autodiff Jacobian of 500 samples 0.68 s with one thread, 11 s with two under load),
+#: and one thread makes the reductions' order, and so the last bits, independent of the machine.
+TORCH_THREADS = 1
+
+
+@contextlib.contextmanager
+def _threads(n: int = TORCH_THREADS):
+    previous = torch.get_num_threads()
+    torch.set_num_threads(n)
+    try:
+        yield
+    finally:
+        torch.set_num_threads(previous)
+
+
 def _tensor(q) -> torch.Tensor:
     return torch.as_tensor(np.atleast_2d(np.asarray(q, dtype=np.float64)), dtype=DTYPE)
 
@@ -107,14 +124,14 @@ def _fk_tensor(c: Chain, th: torch.Tensor) -> torch.Tensor:
 
 def forward_kinematics(c: Chain, q) -> np.ndarray:
     """End-frame pose, q (N, n) [rad] → (N, 4, 4) [mm], batched."""
-    with torch.no_grad():
+    with torch.no_grad(), _threads():
         return pose_to_mm(_fk_tensor(c, _tensor(q)).numpy())
 
 
 def jacobian_library(c: Chain, q) -> np.ndarray:
     """The library's `jacobian()` (base frame, at the end point) rotated into the end frame:
     [Rᵀv; Rᵀω].  q (N, n) → (N, 6, n), v in mm."""
-    with torch.no_grad():
+    with torch.no_grad(), _threads():
         th = _tensor(q)
         J, T = c.chain.jacobian(th, ret_eef_pose=True)
         Rt = T[:, :3, :3].transpose(1, 2)
@@ -131,9 +148,10 @@ def jacobian_autodiff(c: Chain, q) -> np.ndarray:
     def summed_pose(x: torch.Tensor) -> torch.Tensor:
         return _fk_tensor(c, x).sum(dim=0)
 
-    dT = torch.autograd.functional.jacobian(summed_pose, th, vectorize=True)   # (4, 4, N, n)
+    with _threads():
+        dT = torch.autograd.functional.jacobian(summed_pose, th, vectorize=True)   # (4, 4, N, n)
     dT = dT.permute(2, 3, 0, 1)                                               # (N, n, 4, 4)
-    with torch.no_grad():
+    with torch.no_grad(), _threads():
         T = _fk_tensor(c, th)
     Rt = T[:, None, :3, :3].transpose(-1, -2)
     v = (Rt @ dT[..., :3, 3:4])[..., 0]                                        # (N, n, 3)
