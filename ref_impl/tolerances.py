@@ -116,3 +116,55 @@ def det_rounding_bound(J: np.ndarray, entry_atol: np.ndarray) -> np.ndarray:
     J = np.asarray(J, dtype=np.float64)
     delta = entry_atol + DET_LU_REL * np.linalg.norm(J, axis=-2)[..., None, :]
     return np.sum(np.abs(np.swapaxes(adjugate(J), -1, -2)) * delta, axis=(-2, -1))
+
+
+# -- Section 5: the iterative IK and its trajectories (ref_impl.ik) -------------------------------
+# (block added by the ik helper)
+
+#: A pose's rotation must be orthonormal to this (max entry of |RᵀR − I|): products of float64
+#: rotations are within ~10·EPS ≈ 2e-15; written with 10 significant digits an entry is off by
+#: ≤ 5e-11, an entry of RᵀR (3 products) by ≤ 3e-10; 1e-9 accepts both, and rejects a skew.
+POSE_ORTHO_ATOL = 1e-9
+
+#: |det R − 1| allowed beside POSE_ORTHO_ATOL = a: Gershgorin puts the eigenvalues of RᵀR within
+#: 1 ± 3a, so |det R| = √det(RᵀR) lies within (1 ± 3a)^{3/2} ≈ 1 ± 4.5a → 5a.  A mirrored R
+#: (det −1) is 2 away and fails.
+POSE_DET_ATOL = 5 * POSE_ORTHO_ATOL
+
+#: A duration that is a whole number of time steps up to its rounding (a few u) is not rounded up
+#: to one step more; 1e-9 relative leaves every real remainder alone.
+STEP_RTOL = 1e-9
+
+#: CIRC points are collinear when the sine of the angle at the start is below this (the arc's
+#: radius would exceed 10¹² times the chord, and its centre would carry no correct digit).
+COLLINEAR_RTOL = 1e-12
+
+#: rotation_log takes the axis from the symmetric part of R when cos(angle) < this: the skew part
+#: has norm sin(angle) with absolute rounding ~EPS, so its direction is good to EPS/sin(angle);
+#: at cos = −0.99 (sin = 0.14) that loses < 3 bits, and beyond it the symmetric part, whose
+#: diagonal is 1 − cos ≥ 1.99, is the better-conditioned source.
+ROTATION_LOG_NEAR_PI_COS = -0.99
+
+#: Default convergence of a via-point: |Δp| ≤ 1e-6 mm and |Δφ| ≤ 1e-9 rad.  Both are ≥ 4·10⁴
+#: times the FK's own rounding (fk_atol_mm of a 2.3 m arm is 2.5e-11 mm, FK_ROT_ATOL 1.1e-14), so
+#: Newton reaches them in float64, and 10⁵ below a robot's positioning accuracy (10⁻¹ mm).
+IK_TOL_MM = 1e-6
+IK_TOL_RAD = 1e-9
+
+#: The coarsest servo resolution that counts as a "minimal increment" Δθ'min of the guards: at
+#: least 2¹⁰ steps over the range of each guarded joint (θ'3, θ'5).  The paper's 4096 counts × 100
+#: resolve 2π in 4·10⁵ steps; with fewer than 2¹⁰ the guard's band |θ' − Θ*| < Δ covers more than
+#: 0.2 % of the joint's range and its correction is no longer a small perturbation.
+GUARD_RESOLUTION_STEPS = 1024
+
+
+def guard_increment_bounds(robot: Robot) -> tuple[float, float]:
+    """(lo, hi) [rad]: the Δθ'min the guards accept for `robot`.
+
+    lo = `root_atol_rad`(π): a smaller step is within the rounding of the computed loci Θ'* and
+    cannot move θ' off them; hi = the smaller range of θ'3 and θ'5 over GUARD_RESOLUTION_STEPS.
+    """
+    lim = robot.limits_array
+    span = float(min(lim[2, 1] - lim[2, 0], lim[4, 1] - lim[4, 0]))
+    return root_atol_rad(math.pi), span / GUARD_RESOLUTION_STEPS
+

@@ -8,10 +8,19 @@ import ref_impl as ri
 from ref_impl import ik
 from ref_impl.tolerances import CHAIN_REL, fk_atol_mm
 
-from conftest import random_q, worst
-
 ROBOT = ri.IRB1400.with_gripper(150.0)
 DELTA = ri.minimal_increment()
+
+
+def random_q(rng, robot, n):
+    """n configurations uniform within the robot's limits, (n, 6) [rad]."""
+    lim = robot.limits_array
+    return rng.uniform(lim[:, 0], lim[:, 1], size=(n, 6))
+
+
+def worst(err):
+    idx = np.unravel_index(np.argmax(err), err.shape)
+    return f"max {err[idx]:.3g} at index {tuple(int(i) for i in idx)}"
 
 
 def _pose(q):
@@ -245,3 +254,81 @@ def test_joint_speed_check():
     assert not slow["ok"] and slow["over_limit_via_points"][0] == 0
     with pytest.raises(ValueError, match="speed_limits must be 6 positive numbers"):
         ik.joint_speed_check(q0, res, 0.004, np.ones(5))
+
+
+# -- methods and statuses are enums; the guards combine with every increment ----------------------
+
+def test_methods_and_statuses_are_enums_with_the_printed_values():
+    assert [m.value for m in ik.Method] == ["guarded", "plain", "dls", "svd", "guarded+dls", "guarded+svd"]
+    assert [s.value for s in ik.Status] == ["converged", "converged_guarded", "max_iterations", "singular",
+                                            "diverged", "joint_limits", "unreachable", "not_reached"]
+    assert {m for m in ik.Method if m.guarded} == {ik.Method.GUARDED, ik.Method.GUARDED_DLS, ik.Method.GUARDED_SVD}
+    assert ik.Method.GUARDED_SVD.step is ik.Method.SVD and ik.Method.GUARDED.step is ik.Method.PLAIN
+    assert {s for s in ik.Status if s.solved} == {ik.Status.CONVERGED, ik.Status.CONVERGED_GUARDED}
+    assert f"{ik.Status.CONVERGED_GUARDED}" == "converged_guarded"      # reports render the value
+
+
+@pytest.mark.parametrize("method", ["guarded+dls", "guarded+svd"])
+def test_guards_combined_with_dls_and_svd_pass_the_singular_home(method):
+    q0 = np.zeros(6)
+    poses = _lin(q0, [0.0, 0.0, -20.0])
+    res = ik.solve_trajectory(ROBOT, q0, poses, method=method)
+    assert res.success, res.message
+    assert res.method is ik.Method(method) and all(isinstance(s, ik.Status) for s in res.status)
+    assert res.guard_events[0] >= 1 and res.guards_fired[0][0] is ik.Guard.THETA5_STAR
+    mm, rad = ik.guard_error_bound(ROBOT, DELTA, DELTA)
+    e = ik.pose_error(_pose(res.theta), poses)
+    assert np.linalg.norm(e[:, :3], axis=1).max() <= ik.DEFAULTS["tol_mm"] + mm
+    assert np.linalg.norm(e[:, 3:], axis=1).max() <= ik.DEFAULTS["tol_rad"] + rad
+
+
+# -- the guarded acceptance: within the bound of the guards that actually fired -------------------
+
+def test_guard_error_bound_per_guard():
+    R = math.hypot(ROBOT.l3, ROBOT.lambda4)
+    five = ik.guard_error_bound(ROBOT, DELTA, DELTA, [ik.Guard.THETA5_STAR])
+    three = ik.guard_error_bound(ROBOT, DELTA, DELTA, [ik.Guard.THETA3_DOUBLE_STAR])
+    both = ik.guard_error_bound(ROBOT, DELTA, DELTA)
+    assert five == (DELTA * ROBOT.lambda6, DELTA)
+    assert three == (DELTA * (R + ROBOT.lambda6), DELTA)
+    assert both == pytest.approx((five[0] + three[0], 2 * DELTA), rel=4 * np.finfo(float).eps)
+    assert ik.guard_error_bound(ROBOT, DELTA, DELTA, [ik.Guard.THETA5_STAR] * 3) == five    # each term once
+    assert ik.guard_error_bound(ROBOT, DELTA, DELTA, []) == (0.0, 0.0)
+    grip = ik.guard_error_bound(ROBOT, DELTA, DELTA, [ik.Guard.THETA5_STAR], frame="gripper")
+    assert grip[0] == DELTA * (ROBOT.lambda6 + ROBOT.lambda7)        # the paper's Δθ'5min·(λ6 + λ7)
+
+
+def _lin_through_the_wrist_singularity():
+    """A LIN of O6 whose via-point 40 is the wrist-singular pose θ' = (0, 0.3, −0.2, 0, 0, 0)
+    (θ'4 = θ'6 = 0 throughout), 80 via-points of 1 mm in the arm's plane."""
+    q_singular = np.array([0.0, 0.3, -0.2, 0.0, 0.0, 0.0])
+    Ts = _pose(q_singular)
+    d = 40.0 * np.array([0.6, 0.0, -0.8])
+    T0, T1 = Ts.copy(), Ts.copy()
+    T0[:3, 3] -= d
+    T1[:3, 3] += d
+    start = ik.solve_trajectory(ROBOT, q_singular + [0, 0, 0, 0, 0.05, 0], T0[None], method="plain", max_iter=100)
+    assert start.success, start.message
+    poses = ik.lin_trajectory(ROBOT, start.theta[0], T1, 250.0, 0.004, frame="flange")
+    return start.theta[0], poses, Ts
+
+
+def test_guarded_via_points_are_accepted_within_the_bound_of_the_guards_that_fired():
+    # issue 12: the combined bound Δ(R + 2λ6) let a θ'5-only via-point end at 3.89e-3 mm at the
+    # gripper (λ7 = 150 mm), above the θ'5 bound Δ(λ6 + λ7) = 3.6e-3 mm that is tight
+    theta0, poses, Ts = _lin_through_the_wrist_singularity()
+    k_singular = int(np.argmin(np.linalg.norm(poses[:, :3, 3] - Ts[:3, 3], axis=1)))
+    assert np.abs(poses[k_singular] - Ts).max() <= ik.DEFAULTS["tol_mm"]
+    res = ik.solve_trajectory(ROBOT, theta0, poses, method="guarded")
+    assert res.success, res.message
+    guarded = np.flatnonzero(res.guard_events)
+    assert k_singular in guarded
+    assert all(set(res.guards_fired[k]) == {ik.Guard.THETA5_STAR} for k in guarded)
+    E = ri.gripper_matrix(ROBOT)
+    grip = np.linalg.norm((_pose(res.theta) @ E)[:, :3, 3] - (poses @ E)[:, :3, 3], axis=1)
+    mm5, _ = ik.guard_error_bound(ROBOT, DELTA, DELTA, [ik.Guard.THETA5_STAR], frame="gripper")
+    # accepted at |Δp6| ≤ tol_mm + Δλ6 and |Δφ| ≤ tol_rad + Δ, so |Δp7| ≤ that + λ7·|Δφ|
+    bound = mm5 + ik.DEFAULTS["tol_mm"] + ROBOT.lambda7 * ik.DEFAULTS["tol_rad"]
+    assert grip[guarded].max() <= bound, (grip[guarded], bound)
+    flange = res.position_error_mm[guarded]
+    assert flange.max() <= ik.DEFAULTS["tol_mm"] + ik.guard_error_bound(ROBOT, DELTA, DELTA, [ik.Guard.THETA5_STAR])[0]
