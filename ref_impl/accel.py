@@ -1,10 +1,12 @@
-"""Optional compiled kernels (numba) of (3.15) and (4.1) for large batches.
+"""Optional compiled kernels (numba): ⁶J₆ (3.15), det ⁶J₆ (4.1) and Section 5's iterative IK.
 
-The NumPy functions in `jacobian` and `singularities` stay the readable reference; these kernels
-are the same formulas, sample by sample, in parallel over the batch, writing every entry of the
-output once (no separate zero fill).  ref_impl works without numba: importing this module is
-fine, calling a kernel without numba raises ModuleNotFoundError saying so.  A test holds the
-kernels equal to the reference.
+The NumPy functions in `jacobian`, `singularities` and `ik` stay the readable reference.  The
+(3.15) formula has one source, `jacobian.closed_form_entries`, which NumPy calls on arrays and
+numba compiles here; the determinant is the distance form of `ref_impl.jacobian_det`.  Kernels run
+sample by sample, in parallel over the batch, writing every entry of the output once.  ref_impl
+works without numba: importing this module is fine (nothing is compiled at import), calling a
+kernel without numba raises ModuleNotFoundError saying so.  Tests hold the kernels equal to the
+reference (tests/test_accel.py, tests/test_accel_ik.py).
 """
 from __future__ import annotations
 
@@ -13,7 +15,9 @@ from typing import Any
 
 import numpy as np
 
+from .jacobian import closed_form_entries
 from .robot import N_JOINTS, Robot, as_joint_array, require_robot
+from .singularities import _PI_HI, _PI_LO, _decimal_to_dd, _elbow_zeros_decimal, _forearm_radius
 
 try:                                   # numba is an optional accelerator, never required
     import numba
@@ -29,99 +33,98 @@ def available() -> bool:
 def _require_numba() -> None:
     if numba is None:
         raise ModuleNotFoundError("ref_impl.accel needs numba (pip install numba); "
-                                  "ref_impl.jacobian and ref_impl.jacobian_det need numpy only")
+                                  "ref_impl.jacobian, ref_impl.jacobian_det and ref_impl.ik need numpy only")
 
 
-_kernels: dict[str, Any] = {}
+def _njit(parallel: bool = False):
+    """numba.njit (compiled lazily at the first call, cached on disk); without numba the plain
+    function, which is never called: every public entry calls `_require_numba` first."""
+    if numba is None:                  # pragma: no cover
+        return lambda f: f
+    return numba.njit(cache=True, fastmath=False, parallel=parallel)
 
 
-def _compile():
-    """Compile (once per process; numba caches on disk) the two kernels."""
-    if _kernels:
-        return _kernels
-    _require_numba()
+def _prange(n):                        # pragma: no cover - replaced by numba.prange when compiled
+    return range(n)
 
-    @numba.njit(parallel=True, cache=True, fastmath=False)
-    def jac_kernel(q, l1, l2, l3, lam4, lam6, J):
-        for i in numba.prange(q.shape[0]):
-            S2, C2 = math.sin(q[i, 1]), math.cos(q[i, 1])
-            S4, C4 = math.sin(q[i, 3]), math.cos(q[i, 3])
-            S5, C5 = math.sin(q[i, 4]), math.cos(q[i, 4])
-            S6, C6 = math.sin(q[i, 5]), math.cos(q[i, 5])
-            S23, C23 = math.sin(q[i, 1] + q[i, 2]), math.cos(q[i, 1] + q[i, 2])
-            p = C4 * C5 * C6 - S4 * S6
-            u = S4 * C5 * C6 + C4 * S6
-            w = C4 * C6 - S4 * C5 * S6
-            m = C4 * C5 * S6 + S4 * C6
-            r = l1 - l2 * S2 - l3 * S23 + lam4 * C23
-            phix1 = -C6 * S23 * S5 - S6 * C23 * S4 + C4 * C6 * C23 * C5
-            phiy1 = -C23 * S4 * C6 - C23 * C4 * S6 * C5 + S23 * S6 * S5
-            x3 = l3 * C6 * S5 + lam4 * p + lam6 * w
-            y3 = -l3 * S6 * S5 - lam4 * m - lam6 * u
-            z3 = -l3 * C5 + lam4 * C4 * S5
-            Ji = J[i]
-            Ji[0, 0] = -r * u + lam6 * phiy1
-            Ji[1, 0] = -r * w - lam6 * phix1
-            Ji[2, 0] = -S4 * S5 * r
-            Ji[3, 0] = phix1
-            Ji[4, 0] = phiy1
-            Ji[5, 0] = C23 * C4 * S5 + S23 * C5
-            Ji[0, 1] = l2 * ((-C23 * p + C6 * S23 * S5) * S2 + (S23 * p + C6 * C23 * S5) * C2) + x3
-            Ji[1, 1] = l2 * ((C23 * m - S6 * S23 * S5) * S2 - (S23 * m + S6 * C23 * S5) * C2) + y3
-            Ji[2, 1] = l2 * ((S23 * C4 * S5 - C23 * C5) * C2 - (C23 * C4 * S5 + S23 * C5) * S2) + z3
-            Ji[3, 1] = u
-            Ji[4, 1] = w
-            Ji[5, 1] = S4 * S5
-            Ji[0, 2] = x3
-            Ji[1, 2] = y3
-            Ji[2, 2] = z3
-            Ji[3, 2] = u
-            Ji[4, 2] = w
-            Ji[5, 2] = S4 * S5
-            Ji[0, 3] = lam6 * S5 * S6
-            Ji[1, 3] = lam6 * S5 * C6
-            Ji[2, 3] = 0.0
-            Ji[3, 3] = -S5 * C6
-            Ji[4, 3] = S5 * S6
-            Ji[5, 3] = C5
-            Ji[0, 4] = lam6 * C6
-            Ji[1, 4] = -lam6 * S6
-            Ji[2, 4] = 0.0
-            Ji[3, 4] = S6
-            Ji[4, 4] = C6
-            Ji[5, 4] = 0.0
-            for row in range(5):
-                Ji[row, 5] = 0.0
-            Ji[5, 5] = 1.0
 
-    @numba.njit(parallel=True, cache=True, fastmath=False)
-    def det_kernel(q, l1, l2, l3, lam4, out):
-        for i in numba.prange(q.shape[0]):
-            S2, C2 = math.sin(q[i, 1]), math.cos(q[i, 1])
-            S3, C3 = math.sin(q[i, 2]), math.cos(q[i, 2])
-            S5 = math.sin(q[i, 4])
-            S23, C23 = S2 * C3 + C2 * S3, C2 * C3 - S2 * S3       # five sines and cosines, not seven
-            out[i] = -l2 * S5 * (lam4 * C3 - l3 * S3) * (-l2 * S2 - l3 * S23 + lam4 * C23 + l1)
+if numba is not None:
+    _prange = numba.prange             # noqa: F811
 
-    _kernels["jacobian"], _kernels["det"] = jac_kernel, det_kernel
-    return _kernels
+#: (3.15), one sample, compiled from the NumPy source.
+_entries = _njit()(closed_form_entries)
+
+
+@_njit()
+def _store(e, J):
+    """J (6, 6) ← the 36 entries e of `closed_form_entries`, row by row (constant indices: a loop
+    over a tuple index is 15 % slower)."""
+    J[0, 0], J[0, 1], J[0, 2], J[0, 3], J[0, 4], J[0, 5] = e[0], e[1], e[2], e[3], e[4], e[5]
+    J[1, 0], J[1, 1], J[1, 2], J[1, 3], J[1, 4], J[1, 5] = e[6], e[7], e[8], e[9], e[10], e[11]
+    J[2, 0], J[2, 1], J[2, 2], J[2, 3], J[2, 4], J[2, 5] = e[12], e[13], e[14], e[15], e[16], e[17]
+    J[3, 0], J[3, 1], J[3, 2], J[3, 3], J[3, 4], J[3, 5] = e[18], e[19], e[20], e[21], e[22], e[23]
+    J[4, 0], J[4, 1], J[4, 2], J[4, 3], J[4, 4], J[4, 5] = e[24], e[25], e[26], e[27], e[28], e[29]
+    J[5, 0], J[5, 1], J[5, 2], J[5, 3], J[5, 4], J[5, 5] = e[30], e[31], e[32], e[33], e[34], e[35]
+
+
+@_njit()
+def _jacobian_at(q, l1, l2, l3, lam4, lam6, J):
+    """⁶J₆ (3.15) at one θ' (6,) into J (6, 6)."""
+    S23, C23 = math.sin(q[1] + q[2]), math.cos(q[1] + q[2])
+    _store(_entries(math.sin(q[1]), math.cos(q[1]), math.sin(q[3]), math.cos(q[3]), math.sin(q[4]), math.cos(q[4]),
+                    math.sin(q[5]), math.cos(q[5]), S23, C23, l1, l2, l3, lam4, lam6), J)
+
+
+@_njit(parallel=True)
+def _jacobian_kernel(q, l1, l2, l3, lam4, lam6, J):
+    for i in _prange(q.shape[0]):
+        _jacobian_at(q[i], l1, l2, l3, lam4, lam6, J[i])
+
+
+@_njit()
+def _elbow_distance(theta3, z_hi, z_lo):
+    """`singularities.elbow_distance` for one θ'₃: −sin(θ'₃ − Z) from the nearest zero Z + kπ,
+    Z = z_hi + z_lo in double-double, π = _PI_HI + _PI_LO (k·_PI_HI exact for |k| ≤ 2)."""
+    t = theta3 - z_hi
+    k = np.rint(t / _PI_HI)
+    t = (t - k * _PI_HI) - (z_lo + k * _PI_LO)
+    return -(1.0 if k % 2 == 0 else -1.0) * math.sin(t)
+
+
+@_njit(parallel=True)
+def _det_kernel(q, l1, l2, l3, lam4, R, z_hi, z_lo, out):
+    for i in _prange(q.shape[0]):
+        S2, S5 = math.sin(q[i, 1]), math.sin(q[i, 4])
+        S23, C23 = math.sin(q[i, 1] + q[i, 2]), math.cos(q[i, 1] + q[i, 2])
+        shoulder = -l2 * S2 - l3 * S23 + lam4 * C23 + l1
+        out[i] = -l2 * S5 * (R * _elbow_distance(q[i, 2], z_hi, z_lo)) * shoulder
+
+
+def _flat(q: Any) -> tuple[np.ndarray, np.ndarray]:
+    q = as_joint_array(q)
+    return q, np.ascontiguousarray(q.reshape(-1, N_JOINTS))
 
 
 def jacobian(robot: Robot, q: Any) -> np.ndarray:
     """⁶J₆ (3.15) by the compiled kernel.  q (..., 6) [rad] → (..., 6, 6), as `ref_impl.jacobian`."""
     require_robot(robot, "jacobian (3.15)")
-    q = as_joint_array(q)
-    flat = np.ascontiguousarray(q.reshape(-1, N_JOINTS))
+    _require_numba()
+    q, flat = _flat(q)
     J = np.empty((len(flat), 6, N_JOINTS))
-    _compile()["jacobian"](flat, robot.l1, robot.l2, robot.l3, robot.lambda4, robot.lambda6, J)
+    _jacobian_kernel(flat, robot.l1, robot.l2, robot.l3, robot.lambda4, robot.lambda6, J)
     return J.reshape(q.shape[:-1] + (6, N_JOINTS))
 
 
 def jacobian_det(robot: Robot, q: Any) -> np.ndarray:
-    """det ⁶J₆ (4.1) by the compiled kernel.  q (..., 6) [rad] → (...) [mm³]."""
+    """det ⁶J₆ (4.1) by the compiled kernel, the distance form of `ref_impl.jacobian_det`:
+    −l₂ S₅ (R·(λ₄C₃ − l₃S₃)/R)(−l₂S₂ − l₃S₂₃ + λ₄C₂₃ + l₁), the elbow factor from its nearest zero
+    in double-double.  q (..., 6) [rad] → (...) [mm³]."""
     require_robot(robot, "det (4.1)")
-    q = as_joint_array(q)
-    flat = np.ascontiguousarray(q.reshape(-1, N_JOINTS))
+    _require_numba()
+    q, flat = _flat(q)
+    if robot.lambda4 == 0 and robot.l3 == 0:                # λ₄C₃ − l₃S₃ ≡ 0: det ≡ 0
+        return np.zeros(q.shape[:-1])
+    z_hi, z_lo = _decimal_to_dd(_elbow_zeros_decimal(robot)[0])
     out = np.empty(len(flat))
-    _compile()["det"](flat, robot.l1, robot.l2, robot.l3, robot.lambda4, out)
+    _det_kernel(flat, robot.l1, robot.l2, robot.l3, robot.lambda4, _forearm_radius(robot), z_hi, z_lo, out)
     return out.reshape(q.shape[:-1])

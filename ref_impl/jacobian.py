@@ -32,61 +32,53 @@ def jacobian(robot: Robot, q: Any) -> np.ndarray:
     require_robot(robot, "jacobian (3.15)")
     q = as_joint_array(q)
     flat = q.reshape(-1, N_JOINTS)
-    J = np.zeros((len(flat), 6, N_JOINTS))
+    J = np.empty((len(flat), 6, N_JOINTS))
     for start in range(0, len(flat), CHUNK):
         _closed_form_into(robot, flat[start:start + CHUNK], J[start:start + CHUNK])
     return J.reshape(q.shape[:-1] + (6, N_JOINTS))
 
 
 def _closed_form_into(robot: Robot, q: np.ndarray, J: np.ndarray) -> None:
-    """Write (3.15) for q (n, 6) into the zeroed J (n, 6, 6)."""
+    """Write (3.15) for q (n, 6) into J (n, 6, 6), every entry once."""
     S = np.sin(q)
     C = np.cos(q)
-    S2, S4, S5, S6 = S[:, 1], S[:, 3], S[:, 4], S[:, 5]
-    C2, C4, C5, C6 = C[:, 1], C[:, 3], C[:, 4], C[:, 5]
     S23, C23 = np.sin(q[:, 1] + q[:, 2]), np.cos(q[:, 1] + q[:, 2])
-    l1, l2, l3 = robot.l1, robot.l2, robot.l3
-    lam4, lam6 = robot.lambda4, robot.lambda6
+    entries = closed_form_entries(S[:, 1], C[:, 1], S[:, 3], C[:, 3], S[:, 4], C[:, 4], S[:, 5], C[:, 5], S23, C23,
+                                  robot.l1, robot.l2, robot.l3, robot.lambda4, robot.lambda6)
+    for k, value in enumerate(entries):
+        J[:, k // N_JOINTS, k % N_JOINTS] = value
 
+
+def closed_form_entries(S2, C2, S4, C4, S5, C5, S6, C6, S23, C23, l1, l2, l3, lam4, lam6):
+    """The 36 entries of ⁶J₆ (3.15), row by row, from the sines and cosines of θ' [rad] and the
+    lengths [mm]: ((∂x₆/∂θ'₁, …, ∂x₆/∂θ'₆), (∂y₆/∂θ'₁, …), …, (∂φ₆z/∂θ'₁, …)) flattened.
+
+    The one source of the formula: written in scalar style, so that `jacobian` calls it on arrays
+    (NumPy, vectorised over a chunk) and `ref_impl.accel` compiles it with numba (one sample).
+    Common subexpressions: p = ³a₆ₓ, u = ³a₆ᵧ, w = ³b₆ᵧ, m = −³b₆ₓ of (2.2b), r the last factor of (4.1).
+    """
     p = C4 * C5 * C6 - S4 * S6
     u = S4 * C5 * C6 + C4 * S6
     w = C4 * C6 - S4 * C5 * S6
     m = C4 * C5 * S6 + S4 * C6
     r = l1 - l2 * S2 - l3 * S23 + lam4 * C23
-
     # column 1: ∂/∂θ'₁
     phix1 = -C6 * S23 * S5 - S6 * C23 * S4 + C4 * C6 * C23 * C5
     phiy1 = -C23 * S4 * C6 - C23 * C4 * S6 * C5 + S23 * S6 * S5
-    J[:, 0, 0] = -r * u + lam6 * phiy1
-    J[:, 1, 0] = -r * w - lam6 * phix1
-    J[:, 2, 0] = -S4 * S5 * r
-    J[:, 3, 0] = phix1
-    J[:, 4, 0] = phiy1
-    J[:, 5, 0] = C23 * C4 * S5 + S23 * C5
     # columns 2 and 3: ∂/∂θ'₂, ∂/∂θ'₃ share the wrist terms
     x3 = l3 * C6 * S5 + lam4 * p + lam6 * w
     y3 = -l3 * S6 * S5 - lam4 * m - lam6 * u
     z3 = -l3 * C5 + lam4 * C4 * S5
-    J[:, 0, 1] = l2 * ((-C23 * p + C6 * S23 * S5) * S2 + (S23 * p + C6 * C23 * S5) * C2) + x3
-    J[:, 1, 1] = l2 * ((C23 * m - S6 * S23 * S5) * S2 - (S23 * m + S6 * C23 * S5) * C2) + y3
-    J[:, 2, 1] = l2 * ((S23 * C4 * S5 - C23 * C5) * C2 - (C23 * C4 * S5 + S23 * C5) * S2) + z3
-    J[:, 0, 2], J[:, 1, 2], J[:, 2, 2] = x3, y3, z3
-    J[:, 3, 1] = J[:, 3, 2] = u
-    J[:, 4, 1] = J[:, 4, 2] = w
-    J[:, 5, 1] = J[:, 5, 2] = S4 * S5
-    # column 4
-    J[:, 0, 3] = lam6 * S5 * S6
-    J[:, 1, 3] = lam6 * S5 * C6
-    J[:, 3, 3] = -S5 * C6
-    J[:, 4, 3] = S5 * S6
-    J[:, 5, 3] = C5
-    # column 5
-    J[:, 0, 4] = lam6 * C6
-    J[:, 1, 4] = -lam6 * S6
-    J[:, 3, 4] = S6
-    J[:, 4, 4] = C6
-    # column 6
-    J[:, 5, 5] = 1.0
+    x2 = l2 * ((-C23 * p + C6 * S23 * S5) * S2 + (S23 * p + C6 * C23 * S5) * C2) + x3
+    y2 = l2 * ((C23 * m - S6 * S23 * S5) * S2 - (S23 * m + S6 * C23 * S5) * C2) + y3
+    z2 = l2 * ((S23 * C4 * S5 - C23 * C5) * C2 - (C23 * C4 * S5 + S23 * C5) * S2) + z3
+    S4S5 = S4 * S5
+    return (-r * u + lam6 * phiy1, x2, x3, lam6 * S5 * S6, lam6 * C6, 0.0,
+            -r * w - lam6 * phix1, y2, y3, lam6 * S5 * C6, -lam6 * S6, 0.0,
+            -S4S5 * r, z2, z3, 0.0, 0.0, 0.0,
+            phix1, u, u, -S5 * C6, S6, 0.0,
+            phiy1, w, w, S5 * S6, C6, 0.0,
+            C23 * C4 * S5 + S23 * C5, S4S5, S4S5, C5, 0.0, 1.0)
 
 
 def jacobian_from_links(A: np.ndarray, axes: Any = None) -> np.ndarray:

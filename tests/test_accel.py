@@ -5,9 +5,18 @@ import numpy as np
 
 import ref_impl as ri
 from ref_impl import accel
-from ref_impl.tolerances import jacobian_atol, jacobian_det_atol
+from ref_impl.tolerances import EPS, jacobian_atol, jacobian_det_atol
 
-from conftest import random_q, worst
+
+def random_q(rng, robot, n=5000):
+    """n configurations uniform within the robot's limits, (n, 6) [rad]."""
+    lim = robot.limits_array
+    return rng.uniform(lim[:, 0], lim[:, 1], size=(n, 6))
+
+
+def worst(err):
+    idx = np.unravel_index(np.argmax(err), err.shape)
+    return f"max {err[idx]:.3g} at index {tuple(int(i) for i in idx)}"
 
 
 def test_accel_is_available_in_the_suite():
@@ -21,11 +30,27 @@ def test_accel_jacobian_equals_the_numpy_closed_form(robot, rng):
     assert accel.jacobian(robot, q.reshape(10, -1, 6)).shape == (10, len(q) // 10, 6, 6)
 
 
-def test_accel_det_equals_the_printed_4_1(robot, rng):
+def test_accel_det_equals_the_distance_form_4_1(robot, rng):
     q = random_q(rng, robot)
     bound = jacobian_det_atol(robot, ri.singular_factors(robot, q))
-    err = np.abs(accel.jacobian_det(robot, q) - ri.jacobian_det_printed(robot, q))
+    err = np.abs(accel.jacobian_det(robot, q) - ri.jacobian_det(robot, q))
     assert np.all(err <= bound), worst(err / bound)
+
+
+def test_accel_det_keeps_its_digits_at_the_elbow_locus_where_the_printed_form_cancels(robot, rng):
+    # θ'3 = Θ'3* + ε: the distance form is accurate to a few u relative, the printed λ4C3 − l3S3 to
+    # u/ε; the two compiled and NumPy distance forms agree to the few u of their five factors
+    eps = np.logspace(-12, -4, 50)
+    q = random_q(rng, robot, len(eps))
+    q[:, 2] = ri.singular_theta3_star(robot) + eps
+    q[:, 4] = 1.0                                                 # away from the wrist locus
+    ref = ri.jacobian_det(robot, q)
+    shoulder = np.abs(ri.singular_factors(robot, q)[:, 2])
+    far = shoulder > 1e-3 * robot.reach_mm                        # and from the shoulder locus
+    rel = np.abs(accel.jacobian_det(robot, q) - ref)[far] / np.abs(ref[far])
+    assert far.sum() >= 25 and rel.max() <= 32 * EPS, worst(rel)
+    printed = np.abs(ri.jacobian_det_printed(robot, q) - ref)[far] / np.abs(ref[far])
+    assert printed.max() > 1e3 * rel.max()                        # the witness can tell the two apart
 
 
 def _peak_over_output(fn, n):
@@ -43,3 +68,22 @@ def test_peak_memory_is_at_most_twice_the_output(rng):
     accel.jacobian(ri.IRB1400, q[:4])                   # compile first
     assert _peak_over_output(lambda: ri.jacobian(ri.IRB1400, q), n) <= 2.0
     assert _peak_over_output(lambda: accel.jacobian(ri.IRB1400, q), n) <= 2.0
+
+
+def test_one_source_for_3_15():
+    # the compiled (3.15) is numba's compilation of the very function NumPy evaluates
+    from ref_impl.jacobian import closed_form_entries
+    assert accel._entries.py_func is closed_form_entries
+
+
+def test_ref_impl_imports_and_runs_without_numba():
+    import subprocess
+    import sys
+    code = ("import sys; sys.modules['numba'] = None\n"
+            "import numpy as np, ref_impl, ref_impl.accel as a\n"
+            "assert not a.available()\n"
+            "ref_impl.jacobian(ref_impl.IRB1400, np.zeros(6)); ref_impl.jacobian_det(ref_impl.IRB1400, np.zeros(6))\n"
+            "try:\n    a.jacobian(ref_impl.IRB1400, np.zeros(6))\nexcept ModuleNotFoundError as e:\n"
+            "    assert 'needs numba' in str(e)\nelse:\n    raise SystemExit('no error without numba')\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
