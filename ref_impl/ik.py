@@ -181,16 +181,22 @@ def _check_pose(name: str, pose: Any) -> np.ndarray:
     return check_rigid(name, P)
 
 
-def check_poses(name: str, poses: Any, batch_ndim: int = 1) -> np.ndarray:
-    """The via-points gate: float64 (…, n, 4, 4) with `batch_ndim` leading axes (1: (n, 4, 4)),
-    n ≥ 1, each a rigid transform (`check_rigid`, naming the first bad index)."""
+def poses_array(name: str, poses: Any, batch_ndim: int = 1) -> np.ndarray:
+    """The type and shape half of `check_poses`: float64 (…, n, 4, 4) with `batch_ndim` leading
+    axes, n ≥ 1 (not yet checked to be rigid)."""
     expected = "(" + "m, " * (batch_ndim - 1) + "n, 4, 4) [mm]"
     P = _as_real_array(name, poses, expected)
     if P.ndim != batch_ndim + 2 or P.shape[-2:] != (4, 4):
         raise ValueError(f"{name} must have shape {expected}, got {P.shape}")
     if P.shape[-3] == 0:
         raise ValueError(f"{name} must hold at least one via-point, got shape {P.shape}")
-    return check_rigid(name, P)
+    return P
+
+
+def check_poses(name: str, poses: Any, batch_ndim: int = 1) -> np.ndarray:
+    """The via-points gate: float64 (…, n, 4, 4) with `batch_ndim` leading axes (1: (n, 4, 4)),
+    n ≥ 1, each a rigid transform (`check_rigid`, naming the first bad index)."""
+    return check_rigid(name, poses_array(name, poses, batch_ndim))
 
 
 # -- rotations -------------------------------------------------------------------------------

@@ -168,3 +168,29 @@ def guard_increment_bounds(robot: Robot) -> tuple[float, float]:
     span = float(min(lim[2, 1] - lim[2, 0], lim[4, 1] - lim[4, 0]))
     return root_atol_rad(math.pi), span / GUARD_RESOLUTION_STEPS
 
+
+
+def pose_error_atol(robot: Robot) -> np.ndarray:
+    """(6,) rounding floor of a computed ⁶ΔD₆ (`ik.pose_error` of an FK) [mm ×3, rad ×3]: the FK
+    (fk_atol_mm, FK_ROT_ATOL) and the products Rᵀ(p* − p), RᵀR* (3 terms each, 3·EPS of the reach
+    or of 1); the logarithm of a rotation within FK_ROT_ATOL of I adds FK_ROT_ATOL."""
+    lin = fk_atol_mm(robot) + 3 * EPS * robot.reach_mm
+    ang = 2 * FK_ROT_ATOL + 3 * EPS
+    return np.array([lin] * 3 + [ang] * 3)
+
+
+def ik_solution_atol(robot: Robot, J: np.ndarray, residual_a: np.ndarray, residual_b: np.ndarray) -> float:
+    """Bound [rad] on ‖θ'a − θ'b‖₂ for two solutions of one via-point, from ⁶J₆ J (6, 6) at one of
+    them and their recomputed pose errors residual_a, residual_b (6,) [mm, rad].
+
+    To first order F(θ'a) − F(θ'b) = −J(θ'a − θ'b) for the pose error F, so with the dimensionless
+    J_s (linear rows / reach, `dimensionless_jacobian`) and s the same row scaling,
+    ‖Δθ'‖ ≤ ‖J_s⁻¹‖₂ (‖s·r_a‖ + ‖s·r_b‖ + 2‖s·pose_error_atol‖); ×2 for the second-order term.
+    Near a singular pose ‖J_s⁻¹‖ = 1/σ_min grows: the joints are ill-determined there, and so is
+    the bound.
+    """
+    s = np.array([1 / robot.reach_mm] * 3 + [1.0] * 3)
+    sv = np.linalg.svd(J * s[:, None], compute_uv=False)
+    floor = float(np.linalg.norm(s * pose_error_atol(robot)))
+    spread = float(np.linalg.norm(s * residual_a)) + float(np.linalg.norm(s * residual_b)) + 2 * floor
+    return 2 * spread / sv[-1] if sv[-1] > 0 else math.inf

@@ -1,0 +1,249 @@
+"""ref_impl.accel.solve_trajectory (compiled) held equal to ref_impl.ik.solve_trajectory (NumPy),
+via-point by via-point: the same statuses, iterations, guards fired and messages, θ' within
+`ik_solution_atol` — on LINs built here, on every IK scenario of every catalogue robot, and on
+seeded random LINs.  Speed is measured in benchmarks/bench_ik.py, never here."""
+import math
+import re
+
+import numpy as np
+import pytest
+
+import ref_impl as ri
+from crosscheck import ik_scenarios
+from ref_impl import accel, ik
+from ref_impl.tolerances import ik_solution_atol, pose_error_atol
+
+ROBOT = ri.IRB1400
+#: Every increment, with and without the guards, and the adaptive DLS of the scenarios.
+CONFIGS = {
+    "guarded": ("guarded", {}), "plain": ("plain", {}), "guarded+dls": ("guarded+dls", {}),
+    "guarded+svd": ("guarded+svd", {}), "dls": ("dls", {}), "dls-adaptive": ("dls", {"adaptive": True, "damping": 0.05}),
+    "svd": ("svd", {}),
+}
+CATALOGUE = ri.robots.catalogue()
+SEED = 20261215
+
+
+def _words(message):
+    """A message with its numbers masked: the figures of a failure (errors, det) are rounding-level
+    there and are compared through the result's arrays instead."""
+    return re.sub(r"-?\d+(\.\d+)?(e[-+]?\d+)?", "#", message)
+
+
+def assert_same_result(robot, poses, ref, acc):
+    """acc equals ref via-point by via-point; θ' within the derived bound where solved."""
+    assert acc.method is ref.method
+    assert (acc.success, acc.failed_index, _words(acc.message)) == (ref.success, ref.failed_index, _words(ref.message))
+    assert all(isinstance(s, ik.Status) for s in acc.status) and acc.status == ref.status
+    assert np.array_equal(acc.iterations, ref.iterations)
+    assert np.array_equal(acc.guard_events, ref.guard_events) and acc.guards_fired == ref.guards_fired
+    solved = np.array([s.solved for s in ref.status])
+    assert np.array_equal(np.isnan(acc.theta), np.isnan(ref.theta))
+    if not solved.any():
+        return
+    tr, ta, P = ref.theta[solved], acc.theta[solved], poses[solved]
+    r_ref = ik.pose_error(ri.forward_kinematics(robot, tr), P)     # recomputed by the NumPy FK
+    r_acc = ik.pose_error(ri.forward_kinematics(robot, ta), P)
+    J = ri.jacobian(robot, tr)
+    diff = np.linalg.norm(ta - tr, axis=1)
+    bound = np.array([ik_solution_atol(robot, J[i], r_ref[i], r_acc[i]) for i in range(len(tr))])
+    k = int(np.argmax(diff / bound))
+    assert np.all(diff <= bound), f"via-point {np.flatnonzero(solved)[k]}: |Δθ'| = {diff[k]:.3g} > {bound[k]:.3g} rad"
+    # the errors each reports: the FK's displacement over Δθ' plus both rounding floors
+    floor = pose_error_atol(robot)
+    lin = np.linalg.norm(J[:, :3], ord=2, axis=(1, 2)) * diff + 2 * np.linalg.norm(floor[:3])
+    ang = np.linalg.norm(J[:, 3:], ord=2, axis=(1, 2)) * diff + 2 * np.linalg.norm(floor[3:])
+    assert np.all(np.abs(acc.position_error_mm[solved] - ref.position_error_mm[solved]) <= lin)
+    assert np.all(np.abs(acc.orientation_error_rad[solved] - ref.orientation_error_rad[solved]) <= ang)
+    assert np.all(np.abs(acc.joint_step[solved] - ref.joint_step[solved]) <= diff + np.concatenate([[0], diff[:-1]]))
+
+
+def _both(robot, theta0, poses, label, **extra):
+    method, opts = CONFIGS[label]
+    ref = ik.solve_trajectory(robot, theta0, poses, method=method, **opts, **extra)
+    acc = accel.solve_trajectory(robot, theta0, poses, method=method, **opts, **extra)
+    return ref, acc
+
+
+def _pose(robot, q):
+    return ri.forward_kinematics(robot, q)
+
+
+def random_lins(robot, rng, n):
+    """n LINs between random configurations within 80 % of the limits, 1 mm per via-point,
+    reorienting at ≤ 1.5 rad/s: [(θ'start, poses)]."""
+    lim = robot.limits_array
+    out = []
+    while len(out) < n:
+        q = rng.uniform(0.8 * lim[:, 0], 0.8 * lim[:, 1])
+        q1 = np.clip(q + rng.uniform(-0.3, 0.3, 6), lim[:, 0], lim[:, 1])
+        T0, T1 = _pose(robot, q), _pose(robot, q1)
+        if np.linalg.norm(T1[:3, 3] - T0[:3, 3]) < 5.0:
+            continue
+        out.append((q, ik.lin_trajectory(robot, q, T1, 250.0, 0.004, angular_speed=1.5, frame="flange")))
+    return out
+
+
+def _lin_through(robot, q_singular, direction, seed_offset, half=40.0):
+    Ts = _pose(robot, q_singular)
+    d = half * np.asarray(direction) / np.linalg.norm(direction)
+    T0, T1 = Ts.copy(), Ts.copy()
+    T0[:3, 3] -= d
+    T1[:3, 3] += d
+    start = ik.solve_trajectory(robot, q_singular + seed_offset, T0[None], method="plain", max_iter=100,
+                                check_limits=False)
+    assert start.success, start.message
+    return start.theta[0], ik.lin_trajectory(robot, start.theta[0], T1, 250.0, 0.004, frame="flange")
+
+
+def singular_lins(robot):
+    """Built here, independent of the scenario module: from the singular home (Fig. 4), through
+    θ'5 = 0 and through Θ'3(1)** (Fig. 6)."""
+    q0 = np.zeros(6)
+    T1 = _pose(robot, q0)
+    T1[:3, 3] += [0.0, 0.0, -20.0]
+    theta2 = math.radians(45.0)
+    theta3 = float(ri.singular_theta3_double_star(robot, theta2)[0])
+    return [(q0, ik.lin_trajectory(robot, q0, T1, 250.0, 0.004, frame="flange")),
+            _lin_through(robot, np.array([0.0, 0.3, -0.2, 0.0, 0.0, 0.0]), [0.6, 0.0, -0.8], [0, 0, 0, 0, 0.05, 0]),
+            _lin_through(robot, np.array([0.0, theta2, theta3, 0.0, math.pi / 2, 0.0]), [1.0, 0.0, 0.0],
+                         [0, 0, 0.02, 0, 0, 0])]
+
+
+# -- fast: LINs built here on IRB-1400 -------------------------------------------------------------
+
+@pytest.mark.parametrize("label", list(CONFIGS))
+def test_compiled_equals_numpy_on_the_singular_lins(label):
+    for theta0, poses in singular_lins(ROBOT):
+        ref, acc = _both(ROBOT, theta0, poses, label, check_limits=False)
+        assert_same_result(ROBOT, poses, ref, acc)
+
+
+def test_the_comparison_sees_the_guards_and_the_failures():
+    # the LINs above exercise what the equality must cover: guards firing, the plain solve stopping
+    lins = singular_lins(ROBOT)
+    guarded = [_both(ROBOT, t, p, "guarded", check_limits=False)[1] for t, p in lins]
+    assert all(r.success and r.guard_events.sum() >= 1 for r in guarded)
+    plain = _both(ROBOT, *lins[0], "plain")[1]
+    assert plain.status[0] is ik.Status.SINGULAR and "LinAlgError: Singular matrix" in plain.message
+
+
+@pytest.mark.parametrize("label", list(CONFIGS))
+def test_compiled_equals_numpy_on_seeded_random_lins(label):
+    for theta0, poses in random_lins(ROBOT, np.random.default_rng(SEED), 4):
+        ref, acc = _both(ROBOT, theta0, poses, label)
+        assert_same_result(ROBOT, poses, ref, acc)
+
+
+@pytest.mark.parametrize("label, options, singular", [
+    ("guarded", {"max_iter": 1}, True),                   # max_iterations at via-point 0
+    ("plain", {"max_step": 1e-4}, True),                  # diverged
+    ("guarded", {"tol_mm": 1e-3, "tol_rad": 1e-6}, True),
+    # undamped DLS solves JJᵀ, which at an exactly singular J is singular only up to rounding: there
+    # LAPACK and the compiled LU may decide differently, so only the regular LIN is compared
+    ("dls", {"damping": 0.0}, False),
+    ("svd", {"sv_rtol": 0.5}, True),
+    ("guarded", {"encoder_counts": 512, "gear_ratio": 10}, True),
+])
+def test_compiled_equals_numpy_with_other_options(label, options, singular):
+    method, _ = CONFIGS[label]
+    lins = (singular_lins(ROBOT)[:2] if singular else []) + random_lins(ROBOT, np.random.default_rng(SEED + 1), 1)
+    for theta0, poses in lins:
+        ref = ik.solve_trajectory(ROBOT, theta0, poses, method=method, check_limits=False, **options)
+        acc = accel.solve_trajectory(ROBOT, theta0, poses, method=method, check_limits=False, **options)
+        assert_same_result(ROBOT, poses, ref, acc)
+
+
+def test_unreachable_and_joint_limits_are_reported_alike():
+    q0 = np.array([0.2, 0.1, -0.3, 0.5, 0.8, -0.4])
+    far = _pose(ROBOT, q0)
+    far[:3, 3] = [3000.0, 0.0, 500.0]
+    poses = np.concatenate([random_lins(ROBOT, np.random.default_rng(3), 1)[0][1][:5], far[None]])
+    theta0 = random_lins(ROBOT, np.random.default_rng(3), 1)[0][0]
+    ref, acc = _both(ROBOT, theta0, poses, "guarded")
+    assert acc.status[-1] is ik.Status.UNREACHABLE
+    assert_same_result(ROBOT, poses, ref, acc)
+    q1 = np.array([0.0, 0.1, 1.10, 0.0, 0.8, 0.0])              # θ'3 = 63°, limit 65°
+    T1 = _pose(ROBOT, q1)
+    T1[:3, 3] += [0.0, 0.0, 60.0]
+    poses = ik.lin_trajectory(ROBOT, q1, T1, 250.0, 0.004, frame="flange")
+    ref, acc = _both(ROBOT, q1, poses, "guarded")
+    assert acc.status[acc.failed_index] is ik.Status.JOINT_LIMITS
+    assert_same_result(ROBOT, poses, ref, acc)
+
+
+# -- batched, in parallel ---------------------------------------------------------------------------
+
+def test_batched_trajectories_equal_one_at_a_time():
+    lins = random_lins(ROBOT, np.random.default_rng(SEED + 2), 5) + singular_lins(ROBOT)[:2]
+    n = min(len(p) for _, p in lins)
+    theta0 = np.stack([t for t, _ in lins])
+    poses = np.stack([p[:n] for _, p in lins])
+    for label in ("guarded", "guarded+svd", "dls"):
+        method, opts = CONFIGS[label]
+        batch = accel.solve_trajectory(ROBOT, theta0, poses, method=method, check_limits=False, **opts)
+        assert isinstance(batch, list) and len(batch) == len(lins)
+        for i, res in enumerate(batch):
+            one = accel.solve_trajectory(ROBOT, theta0[i], poses[i], method=method, check_limits=False, **opts)
+            assert res.status == one.status and res.message == one.message and res.guards_fired == one.guards_fired
+            assert np.array_equal(res.theta, one.theta, equal_nan=True)       # the same kernel: bit for bit
+            ref = ik.solve_trajectory(ROBOT, theta0[i], poses[i], method=method, check_limits=False, **opts)
+            assert_same_result(ROBOT, poses[i], ref, res)
+
+
+def test_a_guard_log_that_overflows_is_rerun_not_truncated(monkeypatch):
+    theta0, poses = singular_lins(ROBOT)[1]
+    ref = ik.solve_trajectory(ROBOT, theta0, poses)
+    monkeypatch.setattr(accel, "_LOG_PER_VIA_POINT", 0)       # a log of 1 code for the whole LIN
+    acc = accel.solve_trajectory(ROBOT, np.stack([theta0] * 3), np.stack([poses] * 3))
+    assert sum(map(len, ref.guards_fired)) > 1
+    for res in acc:
+        assert_same_result(ROBOT, poses, ref, res)
+
+
+# -- the same gate as the reference ------------------------------------------------------------------
+
+@pytest.mark.parametrize("kwargs", [{"method": "newton"}, {"max_iter": 0}, {"sv_rtol": 2.0}, {"gear_ratio": 1e-6},
+                                    {"tolerance": 1.0}, {"check_limits": 1}])
+def test_compiled_refuses_what_the_reference_refuses(kwargs):
+    theta0, poses = random_lins(ROBOT, np.random.default_rng(4), 1)[0]
+    errors = []
+    for solve in (ik.solve_trajectory, accel.solve_trajectory):
+        with pytest.raises((ValueError, TypeError)) as info:
+            solve(ROBOT, theta0, poses, **kwargs)
+        errors.append((type(info.value), str(info.value)))
+    assert errors[0] == errors[1]
+
+
+def test_compiled_names_the_trajectory_and_via_point_of_a_bad_pose():
+    theta0, poses = random_lins(ROBOT, np.random.default_rng(5), 1)[0]
+    batch = np.stack([poses[:10]] * 3)
+    batch[2, 7, 3] = [1.0, 2.0, 3.0, 4.0]
+    with pytest.raises(ValueError, match=r"poses\[2, 7\] must be a rigid transform"):
+        accel.solve_trajectory(ROBOT, np.stack([theta0] * 3), batch)
+    with pytest.raises(ValueError, match="one trajectory per row of theta_start"):
+        accel.solve_trajectory(ROBOT, np.stack([theta0] * 2), np.stack([poses[:10]] * 3))
+    with pytest.raises(TypeError, match="solve_trajectory: robot must be"):
+        accel.solve_trajectory(None, theta0, poses)
+
+
+# -- slow: every scenario of every catalogue robot, and random LINs on each ----------------------------
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", list(CATALOGUE))
+def test_compiled_equals_numpy_on_every_ik_scenario(name):
+    robot = CATALOGUE[name]
+    for s in ik_scenarios.scenarios(robot):
+        for label in CONFIGS:
+            ref, acc = _both(robot, s.theta_start, s.poses, label, check_limits=s.check_limits)
+            assert_same_result(robot, s.poses, ref, acc)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", list(CATALOGUE))
+def test_compiled_equals_numpy_on_random_lins_of_every_robot(name):
+    robot = CATALOGUE[name]
+    for theta0, poses in random_lins(robot, np.random.default_rng(SEED + 3), 4):
+        for label in CONFIGS:
+            ref, acc = _both(robot, theta0, poses, label)
+            assert_same_result(robot, poses, ref, acc)
