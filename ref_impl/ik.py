@@ -656,9 +656,10 @@ def solve_trajectory(robot: Robot, theta_start: Any, poses: Any, method: Method 
     if opts["check_limits"]:
         check_within_limits(robot, theta, "theta_start")
     poses = check_poses("poses", poses)
+    if method.guarded:
+        theta3_star_roots(robot)                  # the guards need Θ'₃*: refuse λ₄ = l₃ = 0 up front
     n = len(poses)
     delta = opts["delta"]
-    star = theta3_star_roots(robot) if method.guarded else None
     out_theta = np.full((n, 6), np.nan)
     iters = np.zeros(n, dtype=int)
     status = [Status.NOT_REACHED] * n
@@ -695,7 +696,7 @@ def solve_trajectory(robot: Robot, theta_start: Any, poses: Any, method: Method 
                 detail = _max_iterations_detail(opts["max_iter"], ep, er)
                 break
             if method.guarded and not just_guarded:   # θ'start(k) after a Newton step
-                corrected, fired = _guards(robot, theta, increment, previous_motion, delta, delta, star)
+                corrected, fired = apply_guards(robot, theta, increment, previous_motion, delta, delta)
                 if fired:                              # Θ'end(k): corrected joints, others unchanged
                     increment = corrected - theta
                     theta = corrected

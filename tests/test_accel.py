@@ -7,16 +7,7 @@ import ref_impl as ri
 from ref_impl import accel
 from ref_impl.tolerances import EPS, jacobian_atol, jacobian_det_atol
 
-
-def random_q(rng, robot, n=5000):
-    """n configurations uniform within the robot's limits, (n, 6) [rad]."""
-    lim = robot.limits_array
-    return rng.uniform(lim[:, 0], lim[:, 1], size=(n, 6))
-
-
-def worst(err):
-    idx = np.unravel_index(np.argmax(err), err.shape)
-    return f"max {err[idx]:.3g} at index {tuple(int(i) for i in idx)}"
+from helpers import random_q, worst
 
 
 def test_accel_is_available_in_the_suite():

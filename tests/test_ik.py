@@ -8,19 +8,11 @@ import ref_impl as ri
 from ref_impl import ik
 from ref_impl.tolerances import CHAIN_REL, fk_atol_mm
 
+from helpers import random_q, worst
+
 ROBOT = ri.IRB1400.with_gripper(150.0)
 DELTA = ri.minimal_increment()
 
-
-def random_q(rng, robot, n):
-    """n configurations uniform within the robot's limits, (n, 6) [rad]."""
-    lim = robot.limits_array
-    return rng.uniform(lim[:, 0], lim[:, 1], size=(n, 6))
-
-
-def worst(err):
-    idx = np.unravel_index(np.argmax(err), err.shape)
-    return f"max {err[idx]:.3g} at index {tuple(int(i) for i in idx)}"
 
 
 def _pose(q):
