@@ -137,3 +137,81 @@ LIMIT_BOUND_RAD = 4 * math.pi
 #: Jacobian ∝ 1/reach), so reach in [10⁻⁵⁰, 10⁵⁰] keeps them in float64's normal range 10^±307.
 REACH_MIN_MM = 1e-50
 REACH_MAX_MM = 1e50
+
+
+# -- Section 5: the iterative IK and its trajectories (ref_impl.ik) -------------------------------
+# (block added by the ik helper)
+
+#: A pose's rotation must be orthonormal to this (max entry of |RᵀR − I|): products of float64
+#: rotations are within ~10·EPS ≈ 2e-15; written with 10 significant digits an entry is off by
+#: ≤ 5e-11, an entry of RᵀR (3 products) by ≤ 3e-10; 1e-9 accepts both, and rejects a skew.
+POSE_ORTHO_ATOL = 1e-9
+
+#: |det R − 1| allowed beside POSE_ORTHO_ATOL = a: Gershgorin puts the eigenvalues of RᵀR within
+#: 1 ± 3a, so |det R| = √det(RᵀR) lies within (1 ± 3a)^{3/2} ≈ 1 ± 4.5a → 5a.  A mirrored R
+#: (det −1) is 2 away and fails.
+POSE_DET_ATOL = 5 * POSE_ORTHO_ATOL
+
+#: A duration that is a whole number of time steps up to its rounding (a few u) is not rounded up
+#: to one step more; 1e-9 relative leaves every real remainder alone.
+STEP_RTOL = 1e-9
+
+#: CIRC points are collinear when the sine of the angle at the start is below this (the arc's
+#: radius would exceed 10¹² times the chord, and its centre would carry no correct digit).
+COLLINEAR_RTOL = 1e-12
+
+#: rotation_log takes the axis from the symmetric part of R when cos(angle) < this: the skew part
+#: has norm sin(angle) with absolute rounding ~EPS, so its direction is good to EPS/sin(angle);
+#: at cos = −0.99 (sin = 0.14) that loses < 3 bits, and beyond it the symmetric part, whose
+#: diagonal is 1 − cos ≥ 1.99, is the better-conditioned source.
+ROTATION_LOG_NEAR_PI_COS = -0.99
+
+#: Default convergence of a via-point: |Δp| ≤ 1e-6 mm and |Δφ| ≤ 1e-9 rad.  Both are ≥ 4·10⁴
+#: times the FK's own rounding (fk_atol_mm of a 2.3 m arm is 2.5e-11 mm, FK_ROT_ATOL 1.1e-14), so
+#: Newton reaches them in float64, and 10⁵ below a robot's positioning accuracy (10⁻¹ mm).
+IK_TOL_MM = 1e-6
+IK_TOL_RAD = 1e-9
+
+#: The coarsest servo resolution that counts as a "minimal increment" Δθ'min of the guards: at
+#: least 2¹⁰ steps over the range of each guarded joint (θ'3, θ'5).  The paper's 4096 counts × 100
+#: resolve 2π in 4·10⁵ steps; with fewer than 2¹⁰ the guard's band |θ' − Θ*| < Δ covers more than
+#: 0.2 % of the joint's range and its correction is no longer a small perturbation.
+GUARD_RESOLUTION_STEPS = 1024
+
+
+def guard_increment_bounds(robot: Robot) -> tuple[float, float]:
+    """(lo, hi) [rad]: the Δθ'min the guards accept for `robot`.
+
+    lo = `root_atol_rad`(π): a smaller step is within the rounding of the computed loci Θ'* and
+    cannot move θ' off them; hi = the smaller range of θ'3 and θ'5 over GUARD_RESOLUTION_STEPS.
+    """
+    lim = robot.limits_array
+    span = float(min(lim[2, 1] - lim[2, 0], lim[4, 1] - lim[4, 0]))
+    return root_atol_rad(math.pi), span / GUARD_RESOLUTION_STEPS
+
+
+
+def pose_error_atol(robot: Robot) -> np.ndarray:
+    """(6,) rounding floor of a computed ⁶ΔD₆ (`ik.pose_error` of an FK) [mm ×3, rad ×3]: the FK
+    (fk_atol_mm, FK_ROT_ATOL) and the products Rᵀ(p* − p), RᵀR* (3 terms each, 3·EPS of the reach
+    or of 1); the logarithm of a rotation within FK_ROT_ATOL of I adds FK_ROT_ATOL."""
+    lin = fk_atol_mm(robot) + 3 * EPS * robot.reach_mm
+    ang = 2 * FK_ROT_ATOL + 3 * EPS
+    return np.array([lin] * 3 + [ang] * 3)
+
+
+def ik_solution_atol(robot: Robot, J: np.ndarray, residual_a: np.ndarray, residual_b: np.ndarray) -> float:
+    """Bound [rad] on ‖θ'a − θ'b‖₂ for two solutions of one via-point, from ⁶J₆ J (6, 6) at one of
+    them and their recomputed pose errors residual_a, residual_b (6,) [mm, rad].
+
+    To first order F(θ'a) − F(θ'b) = −J(θ'a − θ'b) for the pose error F, so with the dimensionless
+    J_s (linear rows / reach, `dimensionless_jacobian`) and s the same row scaling,
+    ‖Δθ'‖ ≤ ‖J_s⁻¹‖₂ (‖s·r_a‖ + ‖s·r_b‖ + 2‖s·pose_error_atol‖); ×2 for the second-order term.
+    Near a singular pose ‖J_s⁻¹‖ = 1/σ_min grows: the joints are ill-determined there, and so is
+    the bound.
+    """
+    s = np.array([1 / robot.reach_mm] * 3 + [1.0] * 3)
+    sv = np.linalg.svd(J * s[:, None], compute_uv=False)
+    floor = float(np.linalg.norm(s * pose_error_atol(robot)))
+    spread = float(np.linalg.norm(s * residual_a)) + float(np.linalg.norm(s * residual_b)) + 2 * floor
+    return 2 * spread / sv[-1] if sv[-1] > 0 else math.inf
