@@ -92,7 +92,8 @@ def test_solver_rejects_poses_of_the_wrong_kind(poses, exc, text):
     ("sv_rtol", 2.0, ValueError, r"sv_rtol must be in \(0, 1\)"),
     ("sv_rtol", 0.0, ValueError, r"sv_rtol must be in \(0, 1\)"),
     ("manipulability_threshold", 0.0, ValueError, "manipulability_threshold must be finite and > 0"),
-    ("gear_ratio", 1e-6, ValueError, "Δθ'min = .* outside"),
+    ("gear_ratio", 1e-6, ValueError, "encoder_counts · gear_ratio must be ≥ 1"),
+    ("gear_ratio", 0.01, ValueError, "Δθ'min = .* outside"),
     ("gear_ratio", 1e300, ValueError, "Δθ'min = .* outside"),
     ("gear_ratio", 0.0, ValueError, "gear_ratio must be finite and > 0"),
     ("encoder_counts", 0, ValueError, "encoder_counts must be ≥ 1"),
@@ -111,8 +112,11 @@ def test_the_guard_increment_bound_is_derived_from_the_joint_ranges():
     assert lo < DELTA < hi                                # the paper's 4096 counts × 100
     lim = ROBOT.limits_array
     assert hi == min(lim[2, 1] - lim[2, 0], lim[4, 1] - lim[4, 0]) / 1024
-    # the gear ratio 1e-6 of issue 12 drove θ'3 to −1532 rad: Δθ'min was 1534 rad
-    assert ri.minimal_increment(4096, 1e-6) > hi
+    # the gear ratio 1e-6 of issue 12 drove θ'3 to −1532 rad (Δθ'min was 1534 rad): minimal_increment
+    # refuses it now; a ratio of 0.01 still gives a Δθ'min (0.15 rad) the guards refuse
+    with pytest.raises(ValueError, match="gear_ratio must be ≥ 1"):
+        ri.minimal_increment(4096, 1e-6)
+    assert ri.minimal_increment(4096, 0.01) > hi
 
 
 @pytest.mark.parametrize("method, exc, text", [
