@@ -194,6 +194,12 @@ class VerifyResult:
         return _jsonable(out)
 
 
+
+#: θ'2 grid on which a configuration on the shoulder locus is looked for (only to have a witness:
+#: whether the locus is reachable is decided exactly by `ref_impl.locus_reachability`); 20001 points
+#: over a range ≤ 2π step by ≤ 3·10⁻⁴ rad, far finer than any interval of reachable θ'2 of a real arm.
+WITNESS_GRID = 20001
+
 def _jsonable(x):
     """Floats that JSON can hold (NaN and ±inf → None), numpy scalars and arrays → Python."""
     if isinstance(x, dict):
@@ -597,7 +603,7 @@ def locus_witnesses(robot: ri.Robot) -> dict[str, np.ndarray | None]:
             out["elbow"] = q
             break
     if reach["shoulder"]["reachable"]:
-        theta2 = np.linspace(lim[1, 0], lim[1, 1], ri.singularities.REACHABILITY_GRID)
+        theta2 = np.linspace(lim[1, 0], lim[1, 1], WITNESS_GRID)
         roots = ri.singular_theta3_double_star(robot, theta2)
         for i in range(len(theta2)):
             for k in (0, 1):

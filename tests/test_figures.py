@@ -2,6 +2,7 @@
 rerun, and draws what its caption claims (the data, the loci, the limits box, the aligned points)."""
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import math
 import os
@@ -17,7 +18,7 @@ from PIL import Image
 import ref_impl as ri
 from crosscheck import figures
 from crosscheck.accuracy import AccuracyRow, conditioning_bound, U
-from crosscheck.compare import CrosscheckResult, Record
+from crosscheck.compare import CrosscheckResult, NearStats, Record
 from ref_impl import ik
 from ref_impl.robots import catalogue
 from ref_impl.tolerances import fk_atol_mm, root_atol_rad
@@ -39,12 +40,16 @@ SETS = {"wrist": 1, "elbow(1)": 1, "elbow(2)": 1, "shoulder(1)": 1, "wrist+elbow
 
 
 def _record(library, path, f32, sample_set, order, k):
-    near = {"eps": EPS,
-            "abs_det41": [1e6 * e ** order for e in EPS],
-            "abs_det_lu": [1e6 * e ** order * (1 + 0.01 * k) + (1e-3 if f32 else 0.0) for e in EPS],
-            "sigma_min": [1e-2 * e ** order for e in EPS],
-            "lin_err_max": [(4e-5 if f32 else 2e-13) * (1 + 0.1 * k) for _ in EPS]}
-    return Record("irb1400", library, path, sample_set, 12, 0.0, 0.0, True, near=near, float32_origins=f32)
+    near = NearStats(order=order, within_limits=1.0, slope41_min=order, slope41_max=order, slope41_ok=True,
+                     n_slopes_lib=2, slope_lib_min=order, slope_lib_max=order, slope_lib_ok=True, sign41_ok=True,
+                     sign_lib_ok=True, rank_at_zero=(5,), sigma_min_at_zero=0.0, sigma_min_at_zero_bound=1e-13,
+                     sigma_min_at_zero_ok=True, rank_full_checked=1, rank_full_ok=True, eps=tuple(EPS),
+                     abs_det41=tuple(1e6 * e ** order for e in EPS),
+                     abs_det_lu=tuple(1e6 * e ** order * (1 + 0.01 * k) + (1e-3 if f32 else 0.0) for e in EPS),
+                     sigma_min=tuple(1e-2 * e ** order for e in EPS),
+                     lin_err_max=tuple((4e-5 if f32 else 2e-13) * (1 + 0.1 * k) for _ in EPS))
+    return Record("irb1400", library, path, sample_set, 12, 0.0, 0.0, True, near=near, float32_origins=f32,
+                  jacobian_compared=True)
 
 
 @pytest.fixture(scope="module")
@@ -53,7 +58,7 @@ def crosscheck_result():
                for lib, path, f32 in PROVIDERS]
     records += [_record(lib, path, f32, s, order, k) for k, (lib, path, f32) in enumerate(PROVIDERS)
                 for s, order in SETS.items()]
-    return CrosscheckResult("irb1400", 1, 10, records)
+    return CrosscheckResult("irb1400", 1, 10, tuple(records))
 
 
 def _trajectory(theta: np.ndarray, guard_at=()) -> ik.TrajectoryResult:
@@ -157,19 +162,19 @@ def test_near_singular_draws_every_record_in_its_locus_column(crosscheck_result)
         c = column["pairs" if "+" in r.sample_set else r.sample_set.split("(")[0]]
         for row, key in enumerate(("abs_det_lu", "sigma_min", "lin_err_max")):
             drawn = [np.asarray(line.get_ydata(), float) for line in axes[row, c].get_lines()]
-            assert any(np.array_equal(y, r.near[key]) for y in drawn), (r.sample_set, r.path, key)
+            assert any(np.array_equal(y, getattr(r.near, key)) for y in drawn), (r.sample_set, r.path, key)
 
 
 def test_near_singular_leaves_a_gap_for_a_zero_instead_of_a_floor(crosscheck_result):
     rec = next(r for r in crosscheck_result.records if r.sample_set == "wrist")
-    zeroed = Record(**{**rec.__dict__, "near": {**rec.near, "abs_det_lu": [0.0] + rec.near["abs_det_lu"][1:]}})
-    fig = figures.near_singular_figure(CrosscheckResult("irb1400", 1, 1, [zeroed]))
+    zeroed = dataclasses.replace(rec, near=dataclasses.replace(rec.near, abs_det_lu=(0.0,) + rec.near.abs_det_lu[1:]))
+    fig = figures.near_singular_figure(CrosscheckResult("irb1400", 1, 1, (zeroed,)))
     y = [np.asarray(line.get_ydata(), float) for line in fig.axes[0].get_lines()]
-    assert any(np.isnan(v[0]) and np.array_equal(v[1:], zeroed.near["abs_det_lu"][1:]) for v in y)
+    assert any(np.isnan(v[0]) and np.array_equal(v[1:], zeroed.near.abs_det_lu[1:]) for v in y)
 
 
 def test_near_singular_without_near_records_is_an_error(crosscheck_result):
-    random_only = CrosscheckResult("irb1400", 1, 1, [r for r in crosscheck_result.records if not r.near])
+    random_only = CrosscheckResult("irb1400", 1, 1, tuple(r for r in crosscheck_result.records if not r.near))
     with pytest.raises(ValueError, match="near-singular records"):
         figures.near_singular_figure(random_only)
 
