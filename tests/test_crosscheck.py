@@ -17,7 +17,8 @@ SIZES = {"irb1400": (None, samples.DEFAULT_N_BASE), "negative_l3": (500, 4), "l1
 FLOAT64_PATHS = {"dh", "urdf", "exact/jacobian()", "exact/autodiff"}
 
 
-@pytest.fixture(scope="module", params=list(SIZES), ids=list(SIZES))
+@pytest.fixture(scope="module", params=[pytest.param(n, marks=pytest.mark.slow) if n == "irb1400" else n
+                                        for n in SIZES], ids=list(SIZES))
 def result(request, built):
     if request.param == "irb1400":                 # the report's own run, shared for the session
         return built["crosscheck"].family[0]

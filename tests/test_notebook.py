@@ -98,6 +98,7 @@ def test_notebook_is_committed_without_outputs_and_renders_inline():
     assert "matplotlib.use(" not in sources                      # no backend forced: plots show inline
 
 
+@pytest.mark.slow
 def test_notebook_runs_headless_with_the_static_fallback(static_run):
     outputs = _outputs(static_run)
     assert not [o for o in outputs if o.output_type == "error"]
@@ -111,6 +112,7 @@ def test_notebook_runs_headless_with_the_static_fallback(static_run):
         assert re.search(rf"{title}\s+\S+\s+max \|J − ⁶J₆\|", text), title
 
 
+@pytest.mark.slow
 def test_notebook_runs_headless_with_the_sliders(widget_run):
     outputs = _outputs(widget_run)
     assert not [o for o in outputs if o.output_type == "error"]
