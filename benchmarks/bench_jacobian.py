@@ -1,12 +1,13 @@
 """Speed of ⁶J₆ and det ⁶J₆ on a batch of random IRB-1400 configurations, against the memory floor
 (filling an (N, 6, 6) float64 array), a Python loop over Pinocchio's computeFrameJacobian(LOCAL)
-and pytorch-kinematics' batched jacobian(), all measured in this one run; and the cost of one
-iteration of each IK method of Section 5, as ratios to the guarded Newton step.
+and pytorch-kinematics' batched jacobian(), all measured in this one run.  The cost of the IK
+(per iteration and per via-point, every method) is benchmarks/bench_ik.py's.
 
     .venv/bin/python benchmarks/bench_jacobian.py [--n 1000000] [--repeat 5]
 
-Prints one table and writes it to benchmarks/results.md (timings are not part of reports/,
-which must be byte-identical between runs).  Speed is measured here, never asserted in a test.
+Prints one table and writes it to benchmarks/results.md, keeping bench_ik.py's marked section
+(timings are not part of reports/, which must be byte-identical between runs).  Speed is
+measured here, never asserted in a test.
 """
 from __future__ import annotations
 
@@ -25,9 +26,11 @@ import ref_impl as ri
 from crosscheck.libraries import pinocchio as pa
 from crosscheck.libraries import pytorch_kinematics as pka
 from crosscheck.samples import DEFAULT_SEED, uniform_within_limits
-from ref_impl import accel, ik
+from ref_impl import accel
 
 OUT = Path(__file__).resolve().parent / "results.md"
+#: bench_ik.py's section of OUT, kept as it is when this benchmark rewrites its own part.
+IK_SECTION = "<!-- bench_ik:begin -->"
 
 
 def median_time(fn, repeat: int) -> float:
@@ -61,30 +64,6 @@ def fill(n: int) -> np.ndarray:
     a = np.empty((n, 6, 6))
     a.fill(0.0)
     return a
-
-
-def ik_iteration_costs(repeat: int, n_iter: int = 2000) -> list[tuple[str, float]]:
-    """Seconds per iteration of each method at regular configurations (FK, error, J, step)."""
-    robot = ri.IRB1400
-    rng = np.random.default_rng(DEFAULT_SEED)
-    q = uniform_within_limits(robot, n_iter, rng)
-    target = ri.forward_kinematics(robot, q + rng.uniform(-1e-3, 1e-3, q.shape))
-    delta = ri.minimal_increment()
-    opts = ik.DEFAULTS
-    out = []
-    for label, method, extra in (("guarded", "guarded", {}), ("plain", "plain", {}), ("dls", "dls", {}),
-                                 ("dls-adaptive", "dls", {"adaptive": True, "damping": 0.05}), ("svd", "svd", {})):
-        o = opts | extra
-
-        def run():
-            for k in range(n_iter):
-                theta = q[k]
-                if method == "guarded":
-                    theta, _ = ik.apply_guards(robot, theta, np.zeros(6), np.zeros(6), delta, delta)
-                e = ik.pose_error(ri.forward_kinematics(robot, theta), target[k])
-                ik._step(robot, method, ri.jacobian(robot, theta), e, o)
-        out.append((label, median_time(run, repeat) / n_iter))
-    return out
 
 
 def main() -> None:
@@ -126,14 +105,11 @@ def main() -> None:
     for name, t in rows.items():
         lines.append(f"| {name} | {n} | {t:.4f} | {t / floor:.2f} | {pin_t / t:.2f} | {pk_t / t:.2f} | "
                      f"{lu_t / t:.2f} | {peaks.get(name, float('nan')):.2f} |")
-    lines += ["", "## One IK iteration (FK, pose error, ⁶J₆, increment), per method", "",
-              "| method | µs per iteration | / guarded |", "|---|---|---|"]
-    costs = ik_iteration_costs(max(1, repeat // 2))
-    base = dict(costs)["guarded"]
-    lines += [f"| {m} | {t * 1e6:.1f} | {t / base:.2f} |" for m, t in costs]
     text = "\n".join(lines) + "\n"
     print(text)
-    OUT.write_text(text, encoding="utf-8")
+    old = OUT.read_text(encoding="utf-8") if OUT.exists() else ""
+    kept = old[old.index(IK_SECTION):] if IK_SECTION in old else ""
+    OUT.write_text(text + ("\n" + kept if kept else ""), encoding="utf-8")
 
 
 if __name__ == "__main__":

@@ -20,7 +20,7 @@ from . import ik
 from .jacobian import closed_form_entries
 from .robot import N_JOINTS, Robot, as_joint_array, check_within_limits, require_robot
 from .singularities import _PI_HI, _PI_LO, _decimal_to_dd, _elbow_zeros_decimal, _forearm_radius, theta3_star_roots
-from .tolerances import EPS, POSE_DET_ATOL, POSE_ORTHO_ATOL, ROTATION_LOG_NEAR_PI_COS
+from .tolerances import EPS, JACOBI_ORTHO_RTOL, POSE_DET_ATOL, POSE_ORTHO_ATOL, ROTATION_LOG_NEAR_PI_COS
 
 try:                                   # numba is an optional accelerator, never required
     import numba
@@ -291,7 +291,7 @@ def _jacobi_svd(A, V, sv):
                     alpha += A[i, p] * A[i, p]
                     beta += A[i, q] * A[i, q]
                     gamma += A[i, p] * A[i, q]
-                if gamma == 0.0 or abs(gamma) <= EPS * math.sqrt(alpha * beta):
+                if gamma == 0.0 or abs(gamma) <= JACOBI_ORTHO_RTOL * math.sqrt(alpha * beta):
                     continue
                 rotated = True
                 zeta = (beta - alpha) / (2 * gamma)
@@ -637,47 +637,66 @@ def solve_trajectory(robot: Robot, theta_start: Any, poses: Any, method: Any = "
     Batched: theta_start (m, 6) and poses (m, n, 4, 4) solve m trajectories in parallel and return
     a list of m results.  Needs numba (ModuleNotFoundError otherwise).
     """
-    ik._require_robot(robot, "solve_trajectory")
-    method = ik.check_method(method)
-    opts = ik.check_options(robot, options)
-    theta = as_joint_array(theta_start, "theta_start")
-    batched = theta.ndim == 2
-    if theta.ndim not in (1, 2):
-        raise ValueError(f"theta_start must have shape (6,) or (m, 6) [rad], got {theta.shape}")
-    if opts["check_limits"]:
-        check_within_limits(robot, theta, "theta_start")
-    P6 = ik.poses_array("poses", poses, batch_ndim=2 if batched else 1)
-    _require_numba()
-    if not _poses_clear(P6.reshape(-1, 4, 4), POSE_ORTHO_ATOL - _GATE_MARGIN, POSE_DET_ATOL - _GATE_MARGIN):
-        ik.check_rigid("poses", P6)          # the reference gate decides, and names the bad pose
-    if batched and P6.shape[0] != theta.shape[0]:
-        raise ValueError(f"poses {P6.shape} must hold one trajectory per row of theta_start {theta.shape}")
-    theta0 = np.ascontiguousarray(theta.reshape(-1, N_JOINTS))
-    P6 = np.ascontiguousarray(P6.reshape((-1,) + P6.shape[-3:]))
-    m, n = P6.shape[:2]
-    P, iopts = _setup(robot, method, tuple(sorted(opts.items())))
-    kernel = _solve_parallel if m > 1 else _solve_serial
-    out_theta = np.empty((m, n, 6))
-    fout, iout = np.empty((m, 3, n)), np.empty((m, 3, n), dtype=np.int64)
-    log_start = np.empty((m, n + 1), dtype=np.int64)
-    fail = np.zeros((m, 7))
-    failed = np.full(m, -2, dtype=np.int64)
-    capacity = _LOG_PER_VIA_POINT * n + 1 if method.guarded else 1   # grown and rerun if a trajectory needs more
-    todo = np.ones(m, dtype=np.bool_)
-    log = np.empty((m, capacity), dtype=np.int64)
-    while True:
-        kernel(P, iopts, theta0, P6, out_theta, fout, iout, log, log_start, fail, failed, todo)
-        todo = failed == -2
-        if not todo.any():
-            break
-        grown = np.empty((m, 4 * log.shape[1]), dtype=np.int64)       # keep the finished rows' logs
-        grown[:, :log.shape[1]] = log
-        log = grown
-    pos_err, rot_err, steps = fout[:, 0], fout[:, 1], fout[:, 2]
-    iters, status, events = iout[:, 0], iout[:, 1], iout[:, 2]
-    results = [_result(robot, method, opts, P6[i], out_theta[i], iters[i], status[i], pos_err[i], rot_err[i],
-                       steps[i], events[i], log[i], log_start[i], fail[i], int(failed[i])) for i in range(m)]
-    return results if batched else results[0]
+    run = _Run.prepare(robot, theta_start, poses, method, options)
+    run.execute()
+    results = run.results()
+    return results if run.batched else results[0]
+
+
+class _Run:
+    """One checked call of the kernel: `prepare` (the reference's gate, the constants, the output
+    arrays), `execute` (the compiled part; what benchmarks/bench_ik.py times as "kernel only"),
+    `results` (the `ik.TrajectoryResult`s with the reference's messages)."""
+
+    @classmethod
+    def prepare(cls, robot: Robot, theta_start: Any, poses: Any, method: Any, options: dict) -> "_Run":
+        ik._require_robot(robot, "solve_trajectory")
+        method = ik.check_method(method)
+        opts = ik.check_options(robot, options)
+        theta = as_joint_array(theta_start, "theta_start")
+        if theta.ndim not in (1, 2):
+            raise ValueError(f"theta_start must have shape (6,) or (m, 6) [rad], got {theta.shape}")
+        batched = theta.ndim == 2
+        if opts["check_limits"]:
+            check_within_limits(robot, theta, "theta_start")
+        P6 = ik.poses_array("poses", poses, batch_ndim=2 if batched else 1)
+        _require_numba()
+        if not _poses_clear(P6.reshape(-1, 4, 4), POSE_ORTHO_ATOL - _GATE_MARGIN, POSE_DET_ATOL - _GATE_MARGIN):
+            ik.check_rigid("poses", P6)          # the reference gate decides, and names the bad pose
+        if batched and P6.shape[0] != theta.shape[0]:
+            raise ValueError(f"poses {P6.shape} must hold one trajectory per row of theta_start {theta.shape}")
+        run = cls()
+        run.robot, run.method, run.opts, run.batched = robot, method, opts, batched
+        run.theta0 = np.ascontiguousarray(theta.reshape(-1, N_JOINTS))
+        run.poses = np.ascontiguousarray(P6.reshape((-1,) + P6.shape[-3:]))
+        m, n = run.poses.shape[:2]
+        run.P, run.iopts = _setup(robot, method, tuple(sorted(opts.items())))
+        run.kernel = _solve_parallel if m > 1 else _solve_serial
+        run.out_theta = np.empty((m, n, 6))
+        run.fout, run.iout = np.empty((m, 3, n)), np.empty((m, 3, n), dtype=np.int64)
+        run.log_start = np.empty((m, n + 1), dtype=np.int64)
+        run.fail, run.failed = np.zeros((m, 7)), np.empty(m, dtype=np.int64)
+        # grown (and the trajectories that ran out rerun) if a trajectory fires more guards
+        run.log = np.empty((m, _LOG_PER_VIA_POINT * n + 1 if method.guarded else 1), dtype=np.int64)
+        return run
+
+    def execute(self) -> None:
+        todo = np.ones(len(self.theta0), dtype=np.bool_)
+        while True:
+            self.kernel(self.P, self.iopts, self.theta0, self.poses, self.out_theta, self.fout, self.iout, self.log,
+                        self.log_start, self.fail, self.failed, todo)
+            todo = self.failed == -2
+            if not todo.any():
+                return
+            grown = np.empty((len(todo), 4 * self.log.shape[1]), dtype=np.int64)   # keep the others' logs
+            grown[:, :self.log.shape[1]] = self.log
+            self.log = grown
+
+    def results(self) -> list:
+        f, i = self.fout, self.iout
+        return [_result(self.robot, self.method, self.opts, self.poses[k], self.out_theta[k], i[k, 0], i[k, 1],
+                        f[k, 0], f[k, 1], f[k, 2], i[k, 2], self.log[k], self.log_start[k], self.fail[k],
+                        int(self.failed[k])) for k in range(len(self.theta0))]
 
 
 def _result(robot, method, opts, poses, theta, iters, status, pos_err, rot_err, steps, events, log, log_start,

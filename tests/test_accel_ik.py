@@ -11,7 +11,7 @@ import pytest
 import ref_impl as ri
 from crosscheck import ik_scenarios
 from ref_impl import accel, ik
-from ref_impl.tolerances import ik_solution_atol, pose_error_atol
+from ref_impl.tolerances import ILL_CONDITIONED_COND, SV_REL, ik_solution_atol, pose_error_atol
 
 ROBOT = ri.IRB1400
 #: Every increment, with and without the guards, and the adaptive DLS of the scenarios.
@@ -30,17 +30,39 @@ def _words(message):
     return re.sub(r"-?\d+(\.\d+)?(e[-+]?\d+)?", "#", message)
 
 
-def assert_same_result(robot, poses, ref, acc):
-    """acc equals ref via-point by via-point; θ' within the derived bound where solved."""
+def rounding_decided_from(robot, theta0, ref) -> int:
+    """The first via-point from which the outcome of an unprotected plain solve is rounding's
+    choice: its start θ'end(k−1) has cond(J_s) > ILL_CONDITIONED_COND (len(ref.status) if none, and
+    always for the protected methods, whose guards, damping or truncation keep J_s regular)."""
+    n = len(ref.status)
+    if ref.method is not ik.Method.PLAIN:
+        return n
+    starts = np.vstack([theta0, ref.theta[:-1]])
+    tried = np.array([s is not ik.Status.NOT_REACHED for s in ref.status])
+    sv = np.linalg.svd(ri.dimensionless_jacobian(robot, ri.jacobian(robot, starts[tried])), compute_uv=False)
+    bad = np.flatnonzero(sv[:, 0] > ILL_CONDITIONED_COND * sv[:, -1])
+    return int(np.flatnonzero(tried)[bad[0]]) if bad.size else n
+
+
+def assert_same_result(robot, theta0, poses, ref, acc):
+    """acc equals ref via-point by via-point — the same statuses, iterations, guards fired and
+    messages, θ' within `ik_solution_atol` where solved — up to the first via-point whose outcome
+    is rounding's choice (`rounding_decided_from`; returned, so that callers can count them)."""
     assert acc.method is ref.method
-    assert (acc.success, acc.failed_index, _words(acc.message)) == (ref.success, ref.failed_index, _words(ref.message))
-    assert all(isinstance(s, ik.Status) for s in acc.status) and acc.status == ref.status
-    assert np.array_equal(acc.iterations, ref.iterations)
-    assert np.array_equal(acc.guard_events, ref.guard_events) and acc.guards_fired == ref.guards_fired
-    solved = np.array([s.solved for s in ref.status])
-    assert np.array_equal(np.isnan(acc.theta), np.isnan(ref.theta))
+    k_end = rounding_decided_from(robot, theta0, ref)
+    if k_end == len(ref.status):
+        assert (acc.success, acc.failed_index, _words(acc.message)) == (ref.success, ref.failed_index,
+                                                                          _words(ref.message))
+    keep = slice(0, k_end)
+    assert all(isinstance(s, ik.Status) for s in acc.status)
+    assert acc.status[keep] == ref.status[keep]
+    assert np.array_equal(acc.iterations[keep], ref.iterations[keep])
+    assert np.array_equal(acc.guard_events[keep], ref.guard_events[keep])
+    assert acc.guards_fired[keep] == ref.guards_fired[keep]
+    solved = np.array([s.solved for s in ref.status[keep]] + [False] * (len(ref.status) - k_end))
+    assert np.array_equal(np.isnan(acc.theta[keep]), np.isnan(ref.theta[keep]))
     if not solved.any():
-        return
+        return k_end
     tr, ta, P = ref.theta[solved], acc.theta[solved], poses[solved]
     r_ref = ik.pose_error(ri.forward_kinematics(robot, tr), P)     # recomputed by the NumPy FK
     r_acc = ik.pose_error(ri.forward_kinematics(robot, ta), P)
@@ -56,6 +78,7 @@ def assert_same_result(robot, poses, ref, acc):
     assert np.all(np.abs(acc.position_error_mm[solved] - ref.position_error_mm[solved]) <= lin)
     assert np.all(np.abs(acc.orientation_error_rad[solved] - ref.orientation_error_rad[solved]) <= ang)
     assert np.all(np.abs(acc.joint_step[solved] - ref.joint_step[solved]) <= diff + np.concatenate([[0], diff[:-1]]))
+    return k_end
 
 
 def _both(robot, theta0, poses, label, **extra):
@@ -116,7 +139,7 @@ def singular_lins(robot):
 def test_compiled_equals_numpy_on_the_singular_lins(label):
     for theta0, poses in singular_lins(ROBOT):
         ref, acc = _both(ROBOT, theta0, poses, label, check_limits=False)
-        assert_same_result(ROBOT, poses, ref, acc)
+        assert_same_result(ROBOT, theta0, poses, ref, acc)
 
 
 def test_the_comparison_sees_the_guards_and_the_failures():
@@ -124,15 +147,19 @@ def test_the_comparison_sees_the_guards_and_the_failures():
     lins = singular_lins(ROBOT)
     guarded = [_both(ROBOT, t, p, "guarded", check_limits=False)[1] for t, p in lins]
     assert all(r.success and r.guard_events.sum() >= 1 for r in guarded)
-    plain = _both(ROBOT, *lins[0], "plain")[1]
+    ref, plain = _both(ROBOT, *lins[0], "plain")
     assert plain.status[0] is ik.Status.SINGULAR and "LinAlgError: Singular matrix" in plain.message
+    # exactly singular (two equal columns at θ'5 = 0): an exact zero pivot for either LU, though
+    # the comparison leaves the plain solve from a start this ill-conditioned to rounding
+    assert rounding_decided_from(ROBOT, lins[0][0], ref) == 0
+    assert (ref.status, ref.message) == (plain.status, plain.message)
 
 
 @pytest.mark.parametrize("label", list(CONFIGS))
 def test_compiled_equals_numpy_on_seeded_random_lins(label):
     for theta0, poses in random_lins(ROBOT, np.random.default_rng(SEED), 4):
         ref, acc = _both(ROBOT, theta0, poses, label)
-        assert_same_result(ROBOT, poses, ref, acc)
+        assert_same_result(ROBOT, theta0, poses, ref, acc)
 
 
 @pytest.mark.parametrize("label, options, singular", [
@@ -151,7 +178,7 @@ def test_compiled_equals_numpy_with_other_options(label, options, singular):
     for theta0, poses in lins:
         ref = ik.solve_trajectory(ROBOT, theta0, poses, method=method, check_limits=False, **options)
         acc = accel.solve_trajectory(ROBOT, theta0, poses, method=method, check_limits=False, **options)
-        assert_same_result(ROBOT, poses, ref, acc)
+        assert_same_result(ROBOT, theta0, poses, ref, acc)
 
 
 def test_unreachable_and_joint_limits_are_reported_alike():
@@ -162,14 +189,14 @@ def test_unreachable_and_joint_limits_are_reported_alike():
     theta0 = random_lins(ROBOT, np.random.default_rng(3), 1)[0][0]
     ref, acc = _both(ROBOT, theta0, poses, "guarded")
     assert acc.status[-1] is ik.Status.UNREACHABLE
-    assert_same_result(ROBOT, poses, ref, acc)
+    assert_same_result(ROBOT, theta0, poses, ref, acc)
     q1 = np.array([0.0, 0.1, 1.10, 0.0, 0.8, 0.0])              # θ'3 = 63°, limit 65°
     T1 = _pose(ROBOT, q1)
     T1[:3, 3] += [0.0, 0.0, 60.0]
     poses = ik.lin_trajectory(ROBOT, q1, T1, 250.0, 0.004, frame="flange")
     ref, acc = _both(ROBOT, q1, poses, "guarded")
     assert acc.status[acc.failed_index] is ik.Status.JOINT_LIMITS
-    assert_same_result(ROBOT, poses, ref, acc)
+    assert_same_result(ROBOT, theta0, poses, ref, acc)
 
 
 # -- batched, in parallel ---------------------------------------------------------------------------
@@ -188,7 +215,7 @@ def test_batched_trajectories_equal_one_at_a_time():
             assert res.status == one.status and res.message == one.message and res.guards_fired == one.guards_fired
             assert np.array_equal(res.theta, one.theta, equal_nan=True)       # the same kernel: bit for bit
             ref = ik.solve_trajectory(ROBOT, theta0[i], poses[i], method=method, check_limits=False, **opts)
-            assert_same_result(ROBOT, poses[i], ref, res)
+            assert_same_result(ROBOT, theta0[i], poses[i], ref, res)
 
 
 def test_a_guard_log_that_overflows_is_rerun_not_truncated(monkeypatch):
@@ -198,7 +225,7 @@ def test_a_guard_log_that_overflows_is_rerun_not_truncated(monkeypatch):
     acc = accel.solve_trajectory(ROBOT, np.stack([theta0] * 3), np.stack([poses] * 3))
     assert sum(map(len, ref.guards_fired)) > 1
     for res in acc:
-        assert_same_result(ROBOT, poses, ref, res)
+        assert_same_result(ROBOT, theta0, poses, ref, res)
 
 
 # -- the same gate as the reference ------------------------------------------------------------------
@@ -236,7 +263,7 @@ def test_compiled_equals_numpy_on_every_ik_scenario(name):
     for s in ik_scenarios.scenarios(robot):
         for label in CONFIGS:
             ref, acc = _both(robot, s.theta_start, s.poses, label, check_limits=s.check_limits)
-            assert_same_result(robot, s.poses, ref, acc)
+            assert_same_result(robot, s.theta_start, s.poses, ref, acc)
 
 
 @pytest.mark.slow
@@ -246,4 +273,28 @@ def test_compiled_equals_numpy_on_random_lins_of_every_robot(name):
     for theta0, poses in random_lins(robot, np.random.default_rng(SEED + 3), 4):
         for label in CONFIGS:
             ref, acc = _both(robot, theta0, poses, label)
-            assert_same_result(robot, poses, ref, acc)
+            assert_same_result(robot, theta0, poses, ref, acc)
+
+
+# -- the kernel's own linear algebra and remainder ------------------------------------------------------
+
+def test_jacobi_svd_converges_and_matches_lapack_near_and_far_from_the_loci():
+    rng = np.random.default_rng(SEED + 4)
+    lim = ROBOT.limits_array
+    q = rng.uniform(lim[:, 0], lim[:, 1], (3000, 6))
+    q[:500, 4] = rng.uniform(-1e-7, 1e-7, 500)                   # at the wrist locus
+    J = ri.dimensionless_jacobian(ROBOT, ri.jacobian(ROBOT, q))
+    ref = np.linalg.svd(J, compute_uv=False)
+    V, sv = np.empty((6, 6)), np.empty(6)
+    for i in range(len(q)):
+        A = J[i].copy()
+        assert accel._jacobi_svd(A, V, sv), f"no convergence at {q[i]}"
+        assert np.abs(np.sort(sv)[::-1] - ref[i]).max() <= SV_REL * ref[i, 0], q[i]
+        assert np.allclose(A @ V.T, J[i], rtol=0, atol=SV_REL * ref[i, 0])   # A = UΣ, so UΣVᵀ = J
+
+
+def test_remainder_is_ieee_remainder():
+    rng = np.random.default_rng(SEED + 5)
+    x = np.concatenate([rng.uniform(-20, 20, 2000), [0.0, -0.0, math.pi, -math.pi, 2 * math.pi, 1e-300]])
+    for y in (math.pi, 2 * math.pi):
+        assert all(accel._remainder(v, y) == math.remainder(v, y) for v in x)

@@ -1,0 +1,291 @@
+"""Cost of Section 5's iterative IK per iteration and per via-point, every method, compiled
+(`ref_impl.accel.solve_trajectory`, numba) and NumPy (`ref_impl.ik.solve_trajectory`), against the
+analytic OPW IK per pose (py-opw-kinematics through `crosscheck.libraries.opw`) and one Pinocchio
+`computeFrameJacobian` call from Python, all measured in this one run; ratios stated, and the
+speed goals of issue 15 checked against them (reported, never asserted).
+
+    nice .venv/bin/python benchmarks/bench_ik.py [--repeat 7]
+
+Writes its own section of benchmarks/results.md, between the markers below, and leaves the rest of
+the file (bench_jacobian.py's) as it is.  Timings are not part of reports/.
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import platform
+import statistics
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numba
+import numpy as np
+import pinocchio as pin
+
+import ref_impl as ri
+from scipy.spatial.transform import RigidTransform
+
+from crosscheck.libraries import opw
+from crosscheck.libraries import pinocchio as pa
+from ref_impl import accel, ik
+
+OUT = Path(__file__).resolve().parent / "results.md"
+BEGIN, END = "<!-- bench_ik:begin -->", "<!-- bench_ik:end -->"
+ROBOT = ri.IRB1400
+SEED = 20261215
+#: LIN parameters of Section 5's scenarios: 250 mm/s at a 4 ms step, 1 mm between via-points.
+SPEED_MM_S, DT_S, LENGTH_MM = 250.0, 0.004, 80.0
+#: Trajectories of the batched run (two cores).
+BATCH = 64
+#: The methods, as the IK report names them.
+METHODS = {
+    "plain": ("plain", {}), "guarded": ("guarded", {}), "guarded+dls": ("guarded+dls", {}),
+    "guarded+svd": ("guarded+svd", {}), "dls": ("dls", {}), "dls-adaptive": ("dls", {"adaptive": True, "damping": 0.05}),
+    "svd": ("svd", {}),
+}
+#: Issue 15's goals.
+GOAL_PIN_RATIO, GOAL_GUARD_OVER_PLAIN = 10.0, 1.2
+
+
+def per_call(fn, repeat: int, number: int) -> float:
+    """Median over `repeat` runs of the mean time of `number` calls [s]."""
+    fn()
+    runs = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        for _ in range(number):
+            fn()
+        runs.append((time.perf_counter() - t) / number)
+    return statistics.median(runs)
+
+
+def regular_lin(rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    """A LIN of LENGTH_MM (80 via-points) from a configuration at least 0.2 away from every
+    singular manifold (`singular_distances`), in a random direction, constant orientation."""
+    lim = ROBOT.limits_array
+    while True:
+        q = rng.uniform(0.6 * lim[:, 0], 0.6 * lim[:, 1])
+        d = rng.normal(size=3)
+        T1 = ri.forward_kinematics(ROBOT, q)
+        T1[:3, 3] += LENGTH_MM * d / np.linalg.norm(d)
+        poses = ik.lin_trajectory(ROBOT, q, T1, SPEED_MM_S, DT_S, frame="flange")
+        res = ik.solve_trajectory(ROBOT, q, poses, method="plain")
+        if res.success and np.abs(ri.singular_distances(ROBOT, res.theta)).min() > 0.2:
+            return q, poses
+
+
+def wrist_lin() -> tuple[np.ndarray, np.ndarray]:
+    """The LIN of O₆ through the wrist-singular pose θ' = (0, 0.3, −0.2, 0, 0, 0) (via-point 40 of
+    80; θ'₄ = θ'₆ = 0 throughout), where the θ'₅ guard fires."""
+    q_singular = np.array([0.0, 0.3, -0.2, 0.0, 0.0, 0.0])
+    Ts = ri.forward_kinematics(ROBOT, q_singular)
+    d = LENGTH_MM / 2 * np.array([0.6, 0.0, -0.8])
+    T0, T1 = Ts.copy(), Ts.copy()
+    T0[:3, 3] -= d
+    T1[:3, 3] += d
+    start = ik.solve_trajectory(ROBOT, q_singular + [0, 0, 0, 0, 0.05, 0], T0[None], method="plain", max_iter=100)
+    return start.theta[0], ik.lin_trajectory(ROBOT, start.theta[0], T1, SPEED_MM_S, DT_S, frame="flange")
+
+
+@dataclass
+class Row:
+    method: str
+    impl: str
+    lin: str
+    status: str
+    n: int
+    iterations: int
+    seconds: float              # one solve_trajectory call over the LIN (or the batch)
+    kernel: float = math.nan    # its compiled part alone (accel._Run.execute), compiled rows only
+
+    @property
+    def per_via_point(self) -> float:
+        return self.seconds / self.n
+
+    @property
+    def per_iteration(self) -> float:
+        return self.seconds / self.iterations
+
+
+def solve_rows(lins: dict, repeat: int) -> list[Row]:
+    rows = []
+    for lin, (theta0, poses) in lins.items():
+        for label, (method, opts) in METHODS.items():
+            for impl, solve, number in (("compiled", accel.solve_trajectory, 50), ("NumPy", ik.solve_trajectory, 1)):
+                res = solve(ROBOT, theta0, poses, method=method, **opts)
+                status = "all solved" if res.success else f"{res.status[res.failed_index]} at {res.failed_index}"
+                t = per_call(lambda: solve(ROBOT, theta0, poses, method=method, **opts), repeat, number)
+                k = kernel_time(theta0, poses, method, opts, repeat) if impl == "compiled" else math.nan
+                rows.append(Row(label, impl, lin, status, len(poses), int(res.iterations.sum()), t, k))
+    return rows
+
+
+def kernel_time(theta0, poses, method, opts, repeat: int, number: int = 50) -> float:
+    """The compiled part of one call alone: `accel._Run.execute` on arrays already checked."""
+    run = accel._Run.prepare(ROBOT, theta0, poses, method, opts)
+    return per_call(run.execute, repeat, number)
+
+
+def batch_rows(rng: np.random.Generator, repeat: int) -> tuple[list[Row], int]:
+    lins = [regular_lin(rng) for _ in range(BATCH)]
+    n = min(len(p) for _, p in lins)
+    theta0, poses = np.stack([t for t, _ in lins]), np.stack([p[:n] for _, p in lins])
+    rows = []
+    for label in ("plain", "guarded", "dls", "svd"):
+        method, opts = METHODS[label]
+        res = accel.solve_trajectory(ROBOT, theta0, poses, method=method, **opts)
+        status = "all solved" if all(r.success for r in res) else "not all solved"
+        t = per_call(lambda: accel.solve_trajectory(ROBOT, theta0, poses, method=method, **opts), repeat, 2)
+        k = kernel_time(theta0, poses, method, opts, repeat, number=2)
+        rows.append(Row(label, f"compiled, {BATCH} in parallel", "regular ×64", status, BATCH * n,
+                        sum(int(r.iterations.sum()) for r in res), t, k))
+    return rows, numba.get_num_threads()
+
+
+def pinocchio_call(rng: np.random.Generator, repeat: int) -> float:
+    model = pa.model_from_dh(ROBOT)
+    lim = ROBOT.limits_array
+    q = rng.uniform(lim[:, 0], lim[:, 1], size=(1000, 6))
+
+    def loop():
+        for qk in q:
+            pin.computeFrameJacobian(model.model, model.data, qk, model.frame_id, pin.LOCAL)
+    return per_call(loop, repeat, 1) / len(q)
+
+
+def opw_per_pose(poses: np.ndarray, repeat: int) -> tuple[float, float]:
+    """(all eight branches of the LIN's poses in one batched call, per pose; one `inverse` call of
+    the library on one pose) [s]."""
+    solver = opw.solver(ROBOT)
+    batched = per_call(lambda: solver.inverse(poses), repeat, 20) / len(poses)
+    one = RigidTransform.from_matrix(poses[0])
+    single = per_call(lambda: solver.robot.inverse(one), repeat, 200)
+    return batched, single
+
+
+def fixed_cost(theta0: np.ndarray, poses: np.ndarray, repeat: int) -> float:
+    """One compiled guarded call on a single via-point [s]: validation, dispatch, result."""
+    return per_call(lambda: accel.solve_trajectory(ROBOT, theta0, poses[:1]), repeat, 200)
+
+
+def verdict(ok: bool) -> str:
+    return "holds" if ok else "FAILS"
+
+
+def render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, load, repeat) -> str:
+    by = {(r.method, r.impl, r.lin): r for r in rows}
+    us = lambda s: f"{s * 1e6:.2f}"
+    lines = [BEGIN, "", "# Benchmark: Section 5's iterative IK (benchmarks/bench_ik.py)", "",
+             f"IRB-1400, flange LINs of {LENGTH_MM:g} mm at {SPEED_MM_S:g} mm/s and a {DT_S * 1e3:g} ms step "
+             f"({int(LENGTH_MM)} via-points, 1 mm apart, constant orientation): **regular** from a configuration "
+             "at least 0.2 from every singular manifold (seeded), **wrist** through the wrist-singular pose "
+             "θ' = (0, 0.3, −0.2, 0, 0, 0), where the θ'5 guard fires. Each figure is the median of "
+             f"{repeat} runs; a compiled run is the mean of 50 calls of `solve_trajectory` (validation, kernel "
+             "and result included). Python "
+             f"{platform.python_version()}, numpy {np.__version__}, numba {numba.__version__}, pin {pin.__version__}, "
+             f"py-opw-kinematics {opw.VERSION}. **Shared machine**: 2 cores shared by 7 agents, run under `nice` "
+             f"(niceness {os.nice(0)}), load average {load[0]:.2f} before and {load[1]:.2f} after: absolute "
+             "times are noisy, ratios taken within this run are what to read.", "",
+             "## Per method: one call over the LIN", "",
+             "| LIN | method | implementation | result | iterations | µs per via-point | µs per iteration | "
+             "kernel only: µs per via-point / per iteration | / guarded (same LIN and implementation) | "
+             "/ one Pinocchio call |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows + batch:
+        g = by.get(("guarded", r.impl, r.lin))
+        rel = f"{r.seconds / g.seconds:.2f}" if g else "—"
+        kern = "—" if math.isnan(r.kernel) else f"{us(r.kernel / r.n)} / {us(r.kernel / r.iterations)}"
+        lines.append(f"| {r.lin} | {r.method} | {r.impl} | {r.status} | {r.iterations} | {us(r.per_via_point)} | "
+                     f"{us(r.per_iteration)} | {kern} | {rel} | {r.per_via_point / pin_t:.1f} |")
+    lines += ["", f"Batched rows: {BATCH} regular LINs (different seeded starts, {int(LENGTH_MM)} via-points each) "
+              f"in one call, `prange` over the trajectories on {threads} threads.", "",
+              "## One IK iteration (FK, pose error, ⁶J₆, increment, guards), per method", "",
+              "From the regular LIN above: time over iterations (a guard step counts as one); compiled: the "
+              "kernel alone, NumPy: the whole call.", "",
+              "| method | compiled µs | NumPy µs | compiled / guarded | NumPy / guarded | NumPy / compiled |",
+              "|---|---|---|---|---|---|"]
+    for m in METHODS:
+        c, n = by[(m, "compiled", "regular")], by[(m, "NumPy", "regular")]
+        cg, ng = by[("guarded", "compiled", "regular")], by[("guarded", "NumPy", "regular")]
+        ck, cgk = c.kernel / c.iterations, cg.kernel / cg.iterations
+        lines.append(f"| {m} | {us(ck)} | {us(n.per_iteration)} | {ck / cgk:.2f} | "
+                     f"{n.per_iteration / ng.per_iteration:.2f} | {n.per_iteration / ck:.0f} |")
+    g_reg = by[("guarded", "compiled", "regular")]
+    p_reg = by[("plain", "compiled", "regular")]
+    g_wr, p_wr = by[("guarded", "compiled", "wrist")], by[("plain", "compiled", "wrist")]
+    gn_reg, pn_reg = by[("guarded", "NumPy", "regular")], by[("plain", "NumPy", "regular")]
+    marginal = g_reg.kernel / g_reg.n
+    lines += ["", "## References, same run", "",
+              "| what | µs | guarded compiled per via-point (regular) / this |", "|---|---|---|",
+              f"| Pinocchio `computeFrameJacobian` (LOCAL), one call from Python | {us(pin_t)} | "
+              f"{g_reg.per_via_point / pin_t:.1f} |",
+              f"| OPW analytic IK, all 8 branches, per pose of one batched call (`reach`) | {us(opw_batched)} | "
+              f"{g_reg.per_via_point / opw_batched:.2f} |",
+              f"| OPW analytic IK, one `inverse` call on one pose | {us(opw_single)} | "
+              f"{g_reg.per_via_point / opw_single:.2f} |",
+              f"| compiled guarded `solve_trajectory` on a single via-point (the fixed cost of a call) | "
+              f"{us(one_call)} | {g_reg.per_via_point / one_call:.3f} |",
+              f"| compiled guarded, the kernel alone per via-point | {us(marginal)} | "
+              f"{g_reg.per_via_point / marginal:.2f} |", ""]
+    goal1 = g_reg.per_via_point / pin_t
+    goal2 = g_reg.seconds / p_reg.seconds
+    goal2k = g_reg.kernel / p_reg.kernel
+    dls, svd = by[("dls", "compiled", "regular")], by[("svd", "compiled", "regular")]
+    dls_w, svd_w = by[("dls", "compiled", "wrist")], by[("svd", "compiled", "wrist")]
+    lines += ["## Issue 15's goals (figures of this run, never asserted in a test)", "",
+              f"- One guarded via-point at most {GOAL_PIN_RATIO:g}× one Pinocchio `computeFrameJacobian` call: "
+              f"{goal1:.1f}× within a LIN call ({g_reg.iterations / g_reg.n:.2f} iterations per via-point), "
+              f"{marginal / pin_t:.1f}× for the kernel alone, {one_call / pin_t:.0f}× for a call on a single via-point "
+              f"(Python validation and result building) — **{verdict(goal1 <= GOAL_PIN_RATIO)}** per via-point "
+              f"of a LIN, **{verdict(one_call / pin_t <= GOAL_PIN_RATIO)}** for a lone via-point.",
+              f"- Guarded at most {GOAL_GUARD_OVER_PLAIN:g}× plain over the same LIN (compiled): {goal2:.2f}× on "
+              f"the regular LIN, {goal2k:.2f}× kernel alone — **{verdict(max(goal2, goal2k) <= GOAL_GUARD_OVER_PLAIN)}**; "
+              f"{g_wr.seconds / p_wr.seconds:.2f}× ({g_wr.kernel / p_wr.kernel:.2f}× kernel) on the wrist LIN; "
+              f"NumPy: {gn_reg.seconds / pn_reg.seconds:.2f}× (regular).",
+              f"- Guarded cheaper per via-point than DLS and SVD (compiled, kernel alone): DLS / guarded = "
+              f"{dls.kernel / g_reg.kernel:.2f}, SVD / guarded = {svd.kernel / g_reg.kernel:.2f} on the regular "
+              f"LIN; {dls_w.kernel / g_wr.kernel:.2f} and {svd_w.kernel / g_wr.kernel:.2f} on the wrist LIN (whole "
+              f"calls: {dls.seconds / g_reg.seconds:.2f}, {svd.seconds / g_reg.seconds:.2f}; "
+              f"{dls_w.seconds / g_wr.seconds:.2f}, {svd_w.seconds / g_wr.seconds:.2f}) — "
+              f"**{verdict(dls.kernel > g_reg.kernel and svd.kernel > g_reg.kernel)}** (regular), "
+              f"**{verdict(dls_w.kernel > g_wr.kernel and svd_w.kernel > g_wr.kernel)}** (wrist).",
+              "", END]
+    return "\n".join(lines) + "\n"
+
+
+def write_section(text: str, out: Path = OUT) -> None:
+    """Replace this benchmark's marked section of `out` (append it if absent), keep the rest."""
+    old = out.read_text(encoding="utf-8") if out.exists() else ""
+    if BEGIN in old and END in old:
+        head, rest = old.split(BEGIN, 1)
+        tail = rest.split(END, 1)[1].lstrip("\n")
+        new = head + text + ("\n" + tail if tail else "")
+    else:
+        new = old.rstrip("\n") + ("\n\n" if old else "") + text
+    out.write_text(new, encoding="utf-8")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=7)
+    parser.add_argument("--out", type=Path, default=OUT, help="the results file (default benchmarks/results.md)")
+    args = parser.parse_args()
+    repeat = args.repeat
+    load0 = os.getloadavg()[0]
+    rng = np.random.default_rng(SEED)
+    lins = {"regular": regular_lin(rng), "wrist": wrist_lin()}
+    accel.solve_trajectory(ROBOT, *lins["regular"])                  # compile (or load the cache) outside the timing
+    rows = solve_rows(lins, repeat)
+    batch, threads = batch_rows(rng, repeat)
+    pin_t = pinocchio_call(rng, repeat)
+    opw_batched, opw_single = opw_per_pose(lins["regular"][1], repeat)
+    one_call = fixed_cost(*lins["regular"], repeat)
+    text = render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, (load0, os.getloadavg()[0]), repeat)
+    print(text)
+    write_section(text, args.out)
+
+
+if __name__ == "__main__":
+    main()
