@@ -20,7 +20,8 @@ from . import ik
 from .jacobian import closed_form_entries
 from .robot import N_JOINTS, Robot, as_joint_array, check_within_limits, require_robot
 from .singularities import _PI_HI, _PI_LO, _decimal_to_dd, _elbow_zeros_decimal, _forearm_radius, theta3_star_roots
-from .tolerances import EPS, JACOBI_ORTHO_RTOL, POSE_DET_ATOL, POSE_ORTHO_ATOL, ROTATION_LOG_NEAR_PI_COS
+from .tolerances import (EPS, JACOBI_ORTHO_RTOL, POSE_DET_ATOL, POSE_ORTHO_ATOL, ROTATION_LOG_NEAR_PI_COS,
+                         factor_atol_mm)
 
 try:                                   # numba is an optional accelerator, never required
     import numba
@@ -68,6 +69,12 @@ def _store(e, J):
     J[3, 0], J[3, 1], J[3, 2], J[3, 3], J[3, 4], J[3, 5] = e[18], e[19], e[20], e[21], e[22], e[23]
     J[4, 0], J[4, 1], J[4, 2], J[4, 3], J[4, 4], J[4, 5] = e[24], e[25], e[26], e[27], e[28], e[29]
     J[5, 0], J[5, 1], J[5, 2], J[5, 3], J[5, 4], J[5, 5] = e[30], e[31], e[32], e[33], e[34], e[35]
+
+
+@_njit()
+def _jacobian_sc(S, C, l1, l2, l3, lam4, lam6, J):
+    """⁶J₆ (3.15) into J (6, 6) from the sines and cosines of `_trig`."""
+    _store(_entries(S[1], C[1], S[3], C[3], S[4], C[4], S[5], C[5], S[6], C[6], l1, l2, l3, lam4, lam6), J)
 
 
 @_njit()
@@ -154,14 +161,21 @@ _JACOBI_SWEEPS = 60
 _LOG_PER_VIA_POINT = 2
 _TWO_PI = 2 * math.pi
 #: Offsets in the constants array P of the kernels: link parameters (`_link_params`, 32), limits
-#: (6, 2), the two Θ'₃* roots, the guard bounds (4, 2) and the float options (8).
+#: (6, 2), the two Θ'₃* roots, the guard bounds (4, 2) and the float options (10).
 _P_LIMITS, _P_STAR, _P_BOUNDS, _P_OPTS = 32, 44, 46, 54
+#: The guards' shoulder filter skips computing Θ'₃** where the configuration is more than Δ plus
+#: this [rad] from it, judged by the shoulder factor (see `_guards`).  The margin covers the
+#: rounding of the reference's roots, which near a double root (discriminant → 0) is of order
+#: √EPS ≈ 1.5·10⁻⁸ rad: 10⁻⁴ rad is four orders above it and still skips almost every check.
+SHOULDER_FILTER_MARGIN_RAD = 1e-4
 
 
 @_njit()
 def _remainder(x, y):
     """IEEE remainder x − n·y, n the nearest integer (math.remainder, which numba lacks): fmod is
     exact and so is the one subtraction of y (Sterbenz); a tie |r| = y/2 keeps the truncated n."""
+    if abs(x) <= 0.5 * y:                     # the usual case: x is its own remainder
+        return x
     r = np.fmod(x, y)
     if abs(r) > 0.5 * y:
         r -= math.copysign(y, r)
@@ -169,14 +183,23 @@ def _remainder(x, y):
 
 
 @_njit()
-def _fk(P, q, T, A):
-    """T₆ (4, 4) at θ' q (6,): the DH links of Fig. 2 (θ₂ = θ'₂ + 90° folded in exactly:
-    cos θ₂ = −S'₂, sin θ₂ = C'₂), chained from A₆ as `kinematics.partial_chain`.  P = link params."""
+def _trig(q, S, C):
+    """S, C (7,) ← sin, cos of θ'₁ … θ'₆ and of θ'₂ + θ'₃ (S₂₃, C₂₃): once per iteration, shared by
+    the FK, the guards and ⁶J₆."""
+    for i in range(6):
+        S[i], C[i] = math.sin(q[i]), math.cos(q[i])
+    S[6], C[6] = math.sin(q[1] + q[2]), math.cos(q[1] + q[2])
+
+
+@_njit()
+def _fk(P, Sq, Cq, T, A):
+    """T₆ (4, 4) from the sines and cosines of θ' (`_trig`): the DH links of Fig. 2 (θ₂ = θ'₂ + 90°
+    folded in exactly: cos θ₂ = −S'₂, sin θ₂ = C'₂), chained from A₆ as `kinematics.partial_chain`."""
     for i in range(4):
         for j in range(4):
             T[i, j] = 1.0 if i == j else 0.0
     for link in range(5, -1, -1):
-        C, S = math.cos(q[link]), math.sin(q[link])
+        C, S = Cq[link], Sq[link]
         if link == 1:
             C, S = -S, C
         ca, sa, a, d = P[8 + link], P[14 + link], P[20 + link], P[26 + link]
@@ -386,17 +409,23 @@ def _direction(previous_increment, previous_motion, offset):
 
 
 @_njit()
-def _guards(P, star, theta, increment, motion, delta, out, codes):
-    """`ik._guards`: out ← θ' corrected; the guard codes that fired in codes; returns how many."""
+def _guards(P, star, theta, increment, motion, delta, out, codes, S, C):
+    """`ik._guards`: out ← θ' corrected; the guard codes that fired in codes; returns how many.
+    S, C: `_trig` of θ', for the shoulder filter."""
     for i in range(6):
         out[i] = theta[i]
     fired = 0
     l1, l2, l3, lam4 = P[0], P[1], P[2], P[4]
-    K = l2 * math.sin(theta[1]) - l1                       # Θ'₃(1,2)**(θ'₂) of (4.2), as
-    disc = l3 ** 2 + lam4 ** 2 - K ** 2                    # `singular_theta3_double_star`
     n_loci = 2
     d1, d2 = 0.0, 0.0
-    if disc >= 0:
+    # The shoulder factor r = −l₂S₂ − l₃S₂₃ + λ₄C₂₃ + l₁ changes by at most R = √(l₃² + λ₄²) per
+    # radian of θ'₃, so |r| > R·(Δ + margin) + its rounding means no Θ'₃** is within Δ: the
+    # reference's roots (two atan2) are computed only where that is not so (same decisions).
+    r = -l2 * S[1] - l3 * S[6] + lam4 * C[6] + l1
+    near = abs(r) <= P[7] * (delta + P[_P_OPTS + 8]) + P[_P_OPTS + 9]
+    K = l2 * math.sin(theta[1]) - l1                       # Θ'₃(1,2)**(θ'₂) of (4.2), as
+    disc = l3 ** 2 + lam4 ** 2 - K ** 2                    # `singular_theta3_double_star`
+    if near and disc >= 0:
         root = math.sqrt(disc)
         if l3 > 0:
             h1, h2 = math.atan2(K - lam4, -l3 - root), math.atan2(-l3 - root, lam4 + K)
@@ -455,6 +484,7 @@ def _solve_one(P, iopts, theta0, poses, out_theta, fout, iout, log, log_start, f
     J, M, N = np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6))
     T[3, 0], T[3, 1], T[3, 2], T[3, 3] = 0.0, 0.0, 0.0, 1.0
     codes = np.empty(2, dtype=np.int64)
+    Sq, Cq = np.empty(7), np.empty(7)
     n = poses.shape[0]
     used = 0
     for k in range(n):
@@ -481,7 +511,8 @@ def _solve_one(P, iopts, theta0, poses, out_theta, fout, iout, log, log_start, f
         state = _MAX_ITERATIONS
         ep, er = 0.0, 0.0
         for it in range(max_iter + 1):
-            _fk(P, theta, T, A)
+            _trig(theta, Sq, Cq)
+            _fk(P, Sq, Cq, T, A)
             _pose_error(T, X, near_pi_cos, e, M3)
             ep = math.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])
             er = math.sqrt(e[3] * e[3] + e[4] * e[4] + e[5] * e[5])
@@ -494,7 +525,7 @@ def _solve_one(P, iopts, theta0, poses, out_theta, fout, iout, log, log_start, f
             if it == max_iter:
                 break
             if guarded and not just_guarded:
-                fired = _guards(P, star, theta, increment, motion, delta, corrected, codes)
+                fired = _guards(P, star, theta, increment, motion, delta, corrected, codes, Sq, Cq)
                 if fired > 0:
                     if used + fired > log.shape[0]:
                         return -2
@@ -511,7 +542,7 @@ def _solve_one(P, iopts, theta0, poses, out_theta, fout, iout, log, log_start, f
                     just_guarded = True
                     continue
             just_guarded = False
-            _jacobian_at(theta, P[0], P[1], P[2], P[4], P[5], J)
+            _jacobian_sc(Sq, Cq, P[0], P[1], P[2], P[4], P[5], J)
             bad = _step(P, method, J, e, damping, adaptive, w0, sv_rtol, dtheta, M, N, v, u, sv)
             if bad != 0:
                 state = _SINGULAR
@@ -623,7 +654,8 @@ def _setup(robot: Robot, method: "ik.Method", options: tuple) -> tuple[np.ndarra
     bounds = np.array([ik.guard_error_bound(robot, d, d, g) for g in
                        ([], [ik.Guard.THETA3_STAR], [ik.Guard.THETA5_STAR], [ik.Guard.THETA3_STAR, ik.Guard.THETA5_STAR])])
     fopts = np.array([opts["tol_mm"], opts["tol_rad"], opts["max_step"], d, opts["damping"],
-                      opts["manipulability_threshold"], opts["sv_rtol"], ROTATION_LOG_NEAR_PI_COS])
+                      opts["manipulability_threshold"], opts["sv_rtol"], ROTATION_LOG_NEAR_PI_COS,
+                      SHOULDER_FILTER_MARGIN_RAD, factor_atol_mm(robot)])
     P = np.concatenate([_link_params(robot), robot.limits_array.ravel(), star, bounds.ravel(), fopts])
     iopts = np.array([(ik.Method.PLAIN, ik.Method.DLS, ik.Method.SVD).index(method.step), method.guarded,
                       opts["adaptive"], opts["check_limits"], opts["max_iter"]], dtype=np.int64)
