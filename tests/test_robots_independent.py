@@ -40,9 +40,14 @@ from ref_impl.tolerances import FK_ROT_ATOL, fk_atol_mm, root_atol_rad
 
 DATA = json.loads((Path(__file__).parent / "data" / "opw_parameters.json").read_text(encoding="utf-8"))
 ENTRIES = DATA["entries"]
-CATALOGUE = rb.catalogue()
 DH = ("l1", "l2", "l3", "lambda1", "lambda4", "lambda6")
 M_TO_MM = 1000.0
+
+
+@pytest.fixture(scope="module")
+def catalogue() -> dict[str, ri.Robot]:
+    """rb.catalogue(), built when the tests run (not at import, so that mutation testing sees it)."""
+    return rb.catalogue()
 
 
 def _entry_id(e: dict) -> str:
@@ -130,9 +135,9 @@ def pose_mismatch(robot: ri.Robot, e: dict, q: np.ndarray) -> tuple[float, float
     return pos, float(np.abs(rel - np.rint(rel[0])).max())
 
 
-def test_every_vendor_robot_has_an_independent_source_or_a_stated_absence():
+def test_every_vendor_robot_has_an_independent_source_or_a_stated_absence(catalogue):
     covered = {e["robot"] for e in ENTRIES}
-    assert covered <= set(CATALOGUE), covered - set(CATALOGUE)
+    assert covered <= set(catalogue), covered - set(catalogue)
     assert covered | set(DATA["not_found"]) == {c.name for c in rb.VENDOR_CHAINS}
     assert not covered & set(DATA["not_found"])
     for e in ENTRIES:
@@ -141,8 +146,8 @@ def test_every_vendor_robot_has_an_independent_source_or_a_stated_absence():
 
 
 @pytest.mark.parametrize("e", ENTRIES, ids=_entry_id)
-def test_catalogue_dh_equals_the_opw_parameters(e):
-    robot = CATALOGUE[e["robot"]]
+def test_catalogue_dh_equals_the_opw_parameters(e, catalogue):
+    robot = catalogue[e["robot"]]
     assert e["geometric_parameters"]["b"] == 0.0            # no lateral offset: the paper's family
     err, where = dh_mismatch(robot, e)
     # the DH lengths are coordinates of points of the chain at the vendor zero: within the FK bound
@@ -151,8 +156,8 @@ def test_catalogue_dh_equals_the_opw_parameters(e):
 
 
 @pytest.mark.parametrize("e", ENTRIES, ids=_entry_id)
-def test_catalogue_flange_pose_equals_opw_forward_kinematics(e, rng):
-    robot = CATALOGUE[e["robot"]]
+def test_catalogue_flange_pose_equals_opw_forward_kinematics(e, rng, catalogue):
+    robot = catalogue[e["robot"]]
     pos, rot = pose_mismatch(robot, e, _vendor_q(e["robot"], rng))
     pos_tol, rot_tol = pose_tolerances(robot, e)
     assert pos <= pos_tol, f"flange position: worst/tol = {pos / pos_tol:.3g}"
@@ -227,8 +232,8 @@ def rtb_data_chain(name: str) -> rb.VendorChain:
 
 
 @pytest.mark.parametrize("name", list(RTB_XACRO))
-def test_catalogue_entry_equals_rtb_data_xacro(name, rng):
-    robot, other = CATALOGUE[name], rb.from_vendor_chain(rtb_data_chain(name))
+def test_catalogue_entry_equals_rtb_data_xacro(name, rng, catalogue):
+    robot, other = catalogue[name], rb.from_vendor_chain(rtb_data_chain(name))
     tol = fk_atol_mm(robot)
     err = {k: abs(getattr(robot, k) - getattr(other, k)) for k in DH}
     assert max(err.values()) <= tol, f"worst/tol = {max(err.values()) / tol:.3g}: {err}"

@@ -1,0 +1,163 @@
+"""ref_impl.robots: tests that kill mutants the catalogue tests leave alive.
+
+Every robot is derived inside the tests (not at import), so that mutation testing sees the code run.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+import ref_impl as ri
+from ref_impl import robots as rb
+from ref_impl.tolerances import FD_STEP, FK_ROT_ATOL, fd_atol, fk_atol_mm
+
+VENDOR = [c.name for c in rb.VENDOR_CHAINS]
+
+
+def _fd_body_jacobian(fk, q: np.ndarray, h: float = FD_STEP) -> np.ndarray:
+    """Body Jacobian [v; ω] in the end frame by central differences of fk (..., 6) → (..., 4, 4)."""
+    R = fk(q)[..., :3, :3]
+    cols = []
+    for j in range(6):
+        step = np.eye(6)[j] * h
+        dT = (fk(q + step) - fk(q - step)) / (2 * h)
+        W = np.swapaxes(R, -1, -2) @ dT[..., :3, :3]
+        w = 0.5 * np.stack([W[..., 2, 1] - W[..., 1, 2], W[..., 0, 2] - W[..., 2, 0], W[..., 1, 0] - W[..., 0, 1]], -1)
+        cols.append(np.concatenate([np.einsum("...kr,...k->...r", R, dT[..., :3, 3]), w], -1))
+    return np.stack(cols, -1)
+
+
+def _vendor_q(chain: rb.VendorChain, rng, n: int) -> np.ndarray:
+    return rng.uniform([j.lower for j in chain.joints], [j.upper for j in chain.joints], size=(n, 6))
+
+
+@pytest.mark.parametrize("name", VENDOR)
+def test_vendor_flange_jacobian_is_the_derivative_of_the_vendor_flange_pose(name, rng):
+    chain = rb.vendor_chain(name)
+    robot = rb.from_vendor_chain(chain)
+    q = _vendor_q(chain, rng, 200)
+    J = rb.vendor_flange_jacobian(robot, q)
+    fd = _fd_body_jacobian(lambda x: rb.vendor_forward_kinematics(chain, x), q)
+    # the flange is a gripper of length |tool translation| for the bounds' reach
+    tol = fd_atol(robot.with_gripper(float(np.linalg.norm(np.asarray(robot.tool)[:3, 3]))))
+    err = np.abs(J - fd)
+    assert J.shape == (200, 6, 6)
+    assert np.all(err <= tol), f"worst/tol = {(err / tol).max():.3g}"
+
+
+@pytest.mark.parametrize("name", VENDOR)
+def test_limits_map_the_vendor_limits_exactly(name):
+    """θ'(q) at each vendor limit is a θ' limit; a step beyond either vendor limit leaves them."""
+    chain = rb.vendor_chain(name)
+    robot = rb.from_vendor_chain(chain)
+    lo = np.array([j.lower for j in chain.joints])
+    hi = np.array([j.upper for j in chain.joints])
+    mid = (lo + hi) / 2
+    for i in range(6):
+        for value, inside in ((lo[i], True), (hi[i], True), (lo[i] - 1e-9, False), (hi[i] + 1e-9, False)):
+            q = mid.copy()
+            q[i] = value
+            assert bool(ri.within_limits(robot, rb.theta_from_vendor(robot, q))) is inside, (i, value)
+    theta = np.sort(np.stack([rb.theta_from_vendor(robot, lo), rb.theta_from_vendor(robot, hi)]), axis=0)
+    assert np.array_equal(theta.T, robot.limits_array)
+
+
+@pytest.mark.parametrize("name", VENDOR)
+def test_vendor_and_theta_maps_invert_each_other(name, rng):
+    robot = rb.from_vendor_chain(rb.vendor_chain(name))
+    q = rng.uniform(-3, 3, size=(50, 6))
+    theta = rb.theta_from_vendor(robot, q)
+    assert np.array_equal(theta, np.asarray(robot.joint_signs) * q + np.asarray(robot.joint_offsets))
+    back = rb.vendor_from_theta(robot, theta)
+    assert np.abs(back - q).max() <= 4 * ri.tolerances.EPS * math.pi
+    with pytest.raises(ValueError, match="theta must have shape"):
+        rb.vendor_from_theta(robot, np.zeros(5))
+
+
+@pytest.mark.parametrize("name", VENDOR)
+def test_the_catalogue_entry_is_the_derived_chain(name):
+    cat = rb.catalogue()
+    derived = rb.from_vendor_chain(rb.vendor_chain(name))
+    assert cat[name] == derived
+    assert cat[name].name == name and cat[name].source == rb.vendor_chain(name).source
+    assert cat["irb1400"] is ri.IRB1400 and list(cat)[0] == "irb1400" and len(cat) == len(rb.VENDOR_CHAINS) + 1
+
+
+def test_rpy_matrix_is_rz_ry_rx():
+    r, p, y = 0.3, -0.7, 1.1
+    Rx = np.array([[1, 0, 0], [0, math.cos(r), -math.sin(r)], [0, math.sin(r), math.cos(r)]])
+    Ry = np.array([[math.cos(p), 0, math.sin(p)], [0, 1, 0], [-math.sin(p), 0, math.cos(p)]])
+    Rz = np.array([[math.cos(y), -math.sin(y), 0], [math.sin(y), math.cos(y), 0], [0, 0, 1]])
+    assert np.abs(rb.rpy_matrix((r, p, y)) - Rz @ Ry @ Rx).max() <= FK_ROT_ATOL
+
+
+def test_vendor_forward_kinematics_follows_the_urdf_convention(rng):
+    """One joint about a tilted axis, origin xyz/rpy, then the tip: the product of the URDF transforms."""
+    axis = np.array([0.0, 0.6, 0.8])
+    joints = tuple(rb.VendorJoint((0.1 * k, 0.02, -0.03 * k), (0.1, 0.2 * k, -0.3), tuple(axis * (2 - k % 2)),
+                                  -3.0, 3.0) for k in range(6))
+    chain = rb.VendorChain("test", joints, (0.01, 0.02, 0.03), (0.3, -0.2, 0.1), "a test chain")
+    q = rng.uniform(-3, 3, size=(20, 6))
+    T = np.broadcast_to(np.eye(4), (20, 4, 4)).copy()
+    for k, j in enumerate(joints):
+        O = np.eye(4)
+        O[:3, :3], O[:3, 3] = rb.rpy_matrix(j.rpy), np.asarray(j.xyz) * 1000.0
+        u = np.asarray(j.axis) / np.linalg.norm(j.axis)
+        T = T @ O @ ri.axis_angle_matrix(np.broadcast_to(u, (20, 3)), q[:, k])
+    tip = np.eye(4)
+    tip[:3, :3], tip[:3, 3] = rb.rpy_matrix(chain.tip_rpy), np.asarray(chain.tip_xyz) * 1000.0
+    T = T @ tip
+    got = rb.vendor_forward_kinematics(chain, q)
+    assert np.abs(got[:, :3, 3] - T[:, :3, 3]).max() <= 2 * fk_atol_mm(ri.IRB1400)
+    assert np.abs(got[:, :3, :3] - T[:, :3, :3]).max() <= 2 * FK_ROT_ATOL
+    assert got.shape == (20, 4, 4) and rb.vendor_forward_kinematics(chain, q[0]).shape == (4, 4)
+
+
+def test_closest_points_of_two_skew_lines():
+    p1, u1 = np.array([0.0, 0.0, 0.0]), np.array([1.0, 0.0, 0.0])
+    p2, u2 = np.array([3.0, 5.0, 2.0]), np.array([0.0, 0.0, 1.0])
+    a, b = rb._closest_points(p1, u1, p2, u2)
+    assert np.array_equal(a, [3.0, 0.0, 0.0]) and np.array_equal(b, [3.0, 5.0, 0.0])
+    a, b = rb._closest_points(p2, u2, p1, u1)
+    assert np.array_equal(a, [3.0, 5.0, 0.0]) and np.array_equal(b, [3.0, 0.0, 0.0])
+    assert np.array_equal(rb._unit(np.array([3.0, 0.0, 4.0])), [0.6, 0.0, 0.8])
+
+
+def _chain_with(name, index, **changes):
+    chain = rb.vendor_chain(name)
+    joints = list(chain.joints)
+    joints[index] = dataclasses.replace(joints[index], **changes)
+    return dataclasses.replace(chain, joints=tuple(joints))
+
+
+OUTSIDE = r"abb_irb2400: outside the paper's family: (.*; )?"
+
+
+@pytest.mark.parametrize("chain, message", [
+    (_chain_with("abb_irb2400", 1, axis=(0.0, 0.6, 0.8)), OUTSIDE + "axes 1 and 2 are not perpendicular"),
+    (_chain_with("abb_irb2400", 3, axis=(0.8, 0.6, 0.0)), OUTSIDE + "axes 3 and 4 are not perpendicular"),
+    (_chain_with("abb_irb2400", 4, axis=(0.6, 0.8, 0.0)), OUTSIDE + "axes 4 and 5 are not perpendicular"),
+    (_chain_with("abb_irb2400", 5, axis=(0.8, 0.6, 0.0)), OUTSIDE + "axes 5 and 6 are not perpendicular"),
+    (_chain_with("abb_irb2400", 2, axis=(0.0, 0.8, 0.6)), OUTSIDE + "axes 2 and 3 are not parallel"),
+    (_chain_with("abb_irb2400", 5, xyz=(0.085, 0.0, 0.01)), OUTSIDE + r"wrist axis 6 misses the wrist centre by 10(\.0)? mm"),
+    (_chain_with("abb_irb2400", 4, xyz=(0.497, 0.0, 0.02)), OUTSIDE + "wrist axes 4 and 5 do not meet"),
+    (_chain_with("abb_irb2400", 3, xyz=(0.258, 0.05, 0.135)), OUTSIDE + "(a )?lateral offset (of )?50(\\.0)? mm between"),
+    (_chain_with("abb_irb2400", 0, kind="prismatic"), r"abb_irb2400: .*six revolute joints"),
+])
+def test_chains_outside_the_family_are_rejected_with_the_reason(chain, message):
+    with pytest.raises(ValueError, match=message):
+        rb.from_vendor_chain(chain)
+
+
+def test_a_chain_of_five_joints_is_rejected():
+    chain = rb.vendor_chain("abb_irb2400")
+    with pytest.raises(ValueError, match="six revolute joints"):
+        rb.from_vendor_chain(dataclasses.replace(chain, joints=chain.joints[:5]))
+
+
+def test_unknown_vendor_chain_names_the_known_ones():
+    with pytest.raises(ValueError, match=r"no vendor chain named 'x'; known: \['abb_irb2400'"):
+        rb.vendor_chain("x")
