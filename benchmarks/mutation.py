@@ -25,6 +25,7 @@ from __future__ import annotations
 import argparse
 import collections
 import fnmatch
+import json
 import os
 import re
 import shutil
@@ -37,6 +38,10 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 COPY = ("ref_impl", "crosscheck", "tests", "pyproject.toml", "README.md")
+
+#: Test files added to the configured selection when they exist (other branches bring them):
+#: fast unit tests of the mutated modules.  Every tests/test_mutants_*.py is added too.
+OPTIONAL_TESTS = ("tests/test_ik_validation.py", "tests/test_fuzz.py")
 
 #: The functions mutated (mutmut names: module.x_function, module.xǁClassǁmethod).  compare.py is
 #: restricted to the code that decides verdicts; its runners (run, run_chain, providers) are not.
@@ -116,6 +121,55 @@ HAND_MUTANTS = (
 VERDICTS: dict[str, str] = {}
 
 STATUS_DETECTED = {"killed", "timeout", "caught by type check"}
+#: Verdict prefixes: "equivalent: why" (no test can tell), "message: ..." (the mutant changes only the
+#: characters of an error message, which tests match by content, not byte for byte).
+EQUIVALENT, MESSAGE = "equivalent", "message"
+
+
+def _changed_lines(diff: str) -> tuple[list[str], list[str], list[str]]:
+    """(removed, added, context before the first change) lines of a unified diff, without markers."""
+    removed, added, before = [], [], []
+    for ln in diff.splitlines():
+        if ln.startswith(("---", "+++", "@@")):
+            continue
+        if ln.startswith("-"):
+            removed.append(ln[1:])
+        elif ln.startswith("+"):
+            added.append(ln[1:])
+        elif not removed and not added:
+            before.append(ln[1:])
+    return removed, added, before
+
+
+def _inside_raise(line: str, before: list[str]) -> bool:
+    """`line` is part of a raise statement: it contains `raise `, or it continues one whose
+    parentheses are still open (the nearest `raise ` line above and the lines between)."""
+    if "raise " in line:
+        return True
+    for i in range(len(before) - 1, -1, -1):
+        if "raise " in before[i]:
+            seg = "".join(before[i:])
+            return seg.count("(") > seg.count(")")
+    return False
+
+
+def message_text_only(diff: str) -> bool:
+    """The mutant only alters the text of a string in a `raise` (XX…XX around it, or its case)."""
+    removed, added, before = _changed_lines(diff)
+    if len(removed) != 1 or len(added) != 1:
+        return False
+    old, new = removed[0], added[0]
+    text_only = ("XX" in new and new.replace("XX", "") == old) or (new != old and new.lower() == old.lower())
+    return text_only and _inside_raise(old, before)
+
+
+def verdict_of(m: "Mutant") -> str:
+    """The verdict of a mutant that no test detects: VERDICTS by key, else the message rule, else ""."""
+    if m.key in VERDICTS:
+        return VERDICTS[m.key]
+    if message_text_only(m.diff):
+        return f"{MESSAGE}: only the characters of an error message change; tests match the message's content"
+    return ""
 
 
 @dataclass
@@ -139,6 +193,7 @@ class Summary:
     hand: list[tuple[HandMutant, str]] = field(default_factory=list)
     seconds_mutmut: float = 0.0
     seconds_hand: float = 0.0
+    tests: list[str] = field(default_factory=list)
 
 
 def _env() -> dict[str, str]:
@@ -186,6 +241,28 @@ def copy_tree(dest: Path) -> None:
             shutil.copy2(src, dst)
 
 
+def test_selection(config: dict) -> list[str]:
+    """The configured test files, then every existing tests/test_mutants_*.py and OPTIONAL_TESTS."""
+    files = list(config["pytest_add_cli_args_test_selection"])
+    extra = sorted(str(p.relative_to(ROOT)) for p in (ROOT / "tests").glob("test_mutants_*.py"))
+    extra += [t for t in OPTIONAL_TESTS if (ROOT / t).exists()]
+    missing = [t for t in files if not (ROOT / t).exists()]
+    if missing:
+        raise SystemExit(f"[tool.mutmut] selects test files that do not exist: {missing}")
+    return files + [t for t in extra if t not in files]
+
+
+def write_selection(work: Path, files: list[str]) -> None:
+    """Rewrite the copied pyproject's pytest_add_cli_args_test_selection with `files`."""
+    path = work / "pyproject.toml"
+    text = path.read_text(encoding="utf-8")
+    new = "pytest_add_cli_args_test_selection = [\n" + "".join(f'    "{f}",\n' for f in files) + "]"
+    text, n = re.subn(r"pytest_add_cli_args_test_selection = \[[^\]]*\]", new, text)
+    if n != 1:
+        raise SystemExit("could not find pytest_add_cli_args_test_selection in pyproject.toml")
+    path.write_text(text, encoding="utf-8")
+
+
 def run_mutmut(work: Path, max_children: int) -> float:
     cmd = ["nice", *_mutmut(), "run", "--max-children", str(max_children), *SELECTION]
     start = time.monotonic()
@@ -210,19 +287,40 @@ def read_results(work: Path) -> list[Mutant]:
             mutants.append(Mutant(name, m.group(2).strip(), function, module))
     if not mutants:
         raise SystemExit(f"no mutmut results for the selection in {work}:\n{out[-2000:]}")
-    for mu in mutants:
-        if mu.status not in STATUS_DETECTED:
-            mu.diff = subprocess.run([*_mutmut(), "show", mu.name], cwd=work, env=_env(), capture_output=True,
-                                     text=True).stdout
-            mu.verdict = VERDICTS.get(mu.key, "")
+    undetected = [mu for mu in mutants if mu.status not in STATUS_DETECTED]
+    diffs = _diffs(work, [mu.name for mu in undetected])
+    for mu in undetected:
+        mu.diff = diffs[mu.name]
+        mu.verdict = verdict_of(mu)
     return mutants
 
 
-def _pytest_args(config: dict) -> list[str]:
-    return ["-x", "-q", *config.get("pytest_add_cli_args", []), *config["pytest_add_cli_args_test_selection"]]
+_DIFF_SCRIPT = """
+import json, sys
+from pathlib import Path
+from mutmut.mutation.diff_apply import get_diff_for_mutant
+names = json.load(sys.stdin)
+print(json.dumps({n: get_diff_for_mutant(n, path=Path(p)) for n, p in names}))
+"""
 
 
-def run_hand_mutants(work: Path, config: dict) -> list[tuple[HandMutant, str]]:
+def _diffs(work: Path, names: list[str]) -> dict[str, str]:
+    """The unified diff of each mutant, in one process (mutmut's own diff function); `mutmut show`
+    per mutant if that internal function is not there."""
+    pairs = [(n, _module(n).replace(".", "/") + ".py") for n in names]
+    run = subprocess.run([sys.executable, "-c", _DIFF_SCRIPT], cwd=work, env=_env(), input=json.dumps(pairs),
+                         capture_output=True, text=True)
+    if run.returncode == 0:
+        return json.loads(run.stdout)
+    return {n: subprocess.run([*_mutmut(), "show", n], cwd=work, env=_env(), capture_output=True, text=True).stdout
+            for n in names}
+
+
+def _pytest_args(config: dict, files: list[str]) -> list[str]:
+    return ["-x", "-q", *config.get("pytest_add_cli_args", []), *files]
+
+
+def run_hand_mutants(work: Path, config: dict, files: list[str]) -> list[tuple[HandMutant, str]]:
     results = []
     for i, hm in enumerate(HAND_MUTANTS):
         tree = work / "hand" / f"m{i:02d}"
@@ -236,24 +334,32 @@ def run_hand_mutants(work: Path, config: dict) -> list[tuple[HandMutant, str]]:
             continue
         path.write_text(src.replace(hm.old, hm.new), encoding="utf-8")
         env = _env() | {"PYTHONPATH": str(tree)}
-        rc = subprocess.run(["nice", sys.executable, "-m", "pytest", *_pytest_args(config)], cwd=tree, env=env,
+        rc = subprocess.run(["nice", sys.executable, "-m", "pytest", *_pytest_args(config, files)], cwd=tree, env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode
         results.append((hm, {0: "survived", 1: "killed"}.get(rc, f"killed (pytest exit {rc})")))
         shutil.rmtree(tree)
     return results
 
 
-def score(mutants: list[Mutant], hand: list[tuple[HandMutant, str]]) -> tuple[int, int, int]:
-    """(detected, equivalent, total) over mutmut's and the hand mutants."""
-    detected = sum(m.status in STATUS_DETECTED for m in mutants) + sum(s.startswith("killed") for _, s in hand)
-    equivalent = sum(bool(m.verdict) and m.verdict.startswith("equivalent") for m in mutants)
-    return detected, equivalent, len(mutants) + len(hand)
+def score(mutants: list[Mutant], hand: list[tuple[HandMutant, str]]) -> dict[str, int]:
+    """Counts over mutmut's and the hand mutants: detected, equivalent, message, total."""
+    return {
+        "detected": sum(m.status in STATUS_DETECTED for m in mutants) + sum(s.startswith("killed") for _, s in hand),
+        "equivalent": sum(m.verdict.startswith(EQUIVALENT) for m in mutants),
+        "message": sum(m.verdict.startswith(MESSAGE) for m in mutants),
+        "total": len(mutants) + len(hand),
+    }
+
+
+def percent(c: dict[str, int], strict: bool = False) -> float:
+    """Detected over the non-equivalent mutants (strict: message-text mutants count as survivors)."""
+    denominator = c["total"] - c["equivalent"] - (0 if strict else c["message"])
+    return 100.0 * c["detected"] / max(denominator, 1)
 
 
 def render(summary: Summary, command: str) -> str:
     mutants, hand = summary.mutants, summary.hand
-    detected, equivalent, total = score(mutants, hand)
-    pct = 100.0 * detected / max(total - equivalent, 1)
+    c = score(mutants, hand)
     version = subprocess.run([sys.executable, "-c", "import importlib.metadata as m; print(m.version('mutmut'))"],
                              capture_output=True, text=True).stdout.strip()
     lines = [
@@ -261,33 +367,37 @@ def render(summary: Summary, command: str) -> str:
         "",
         "Generated by `benchmarks/mutation.py`; do not edit by hand.",
         "",
-        f"**{pct:.1f} %** of the non-equivalent mutants are killed: {detected} detected of {total} mutants, "
-        f"{equivalent} equivalent (mutmut {version}; mutmut {summary.seconds_mutmut / 60:.1f} min, "
-        f"hand mutants {summary.seconds_hand / 60:.1f} min).",
+        f"**{percent(c):.1f} %** of the non-equivalent mutants are killed ({percent(c, strict=True):.1f} % if the "
+        f"{c['message']} mutants that only change an error message's characters count as survivors): "
+        f"{c['detected']} detected of {c['total']} mutants, {c['equivalent']} equivalent.  mutmut {version}; "
+        f"runtime: mutmut {summary.seconds_mutmut / 60:.1f} min, hand mutants {summary.seconds_hand / 60:.1f} min.",
         "",
         f"Command: `{command}` (the mutmut and pytest settings are `[tool.mutmut]` in pyproject.toml).",
         "",
-        "| module | mutants | killed | timeout | survived | no tests | equivalent | score |",
-        "|---|---|---|---|---|---|---|---|",
+        "Tests run against each mutant (`pytest -x` with " + " ".join(f"`{a}`" for a in _config().get("pytest_add_cli_args", []))
+        + "): " + ", ".join(f"`{t}`" for t in summary.tests) + ".",
+        "",
+        "| module | mutants | killed | timeout | survived | no tests | equivalent | message | score |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     by_module = collections.defaultdict(list)
     for m in mutants:
         by_module[m.module].append(m)
     for module in sorted(by_module):
         ms = by_module[module]
-        c = collections.Counter(m.status for m in ms)
-        eq = sum(m.verdict.startswith("equivalent") for m in ms if m.verdict)
-        det = sum(m.status in STATUS_DETECTED for m in ms)
-        lines.append(f"| {module} | {len(ms)} | {c['killed']} | {c['timeout']} | {c['survived']} | {c['no tests']} | "
-                     f"{eq} | {100.0 * det / max(len(ms) - eq, 1):.1f} % |")
+        st = collections.Counter(m.status for m in ms)
+        k = score(ms, [])
+        lines.append(f"| {module} | {len(ms)} | {st['killed']} | {st['timeout']} | {st['survived']} | {st['no tests']} | "
+                     f"{k['equivalent']} | {k['message']} | {percent(k):.1f} % |")
     killed_hand = sum(s.startswith("killed") for _, s in hand)
     lines += ["", f"## Hand mutants ({killed_hand} of {len(hand)} killed)", "",
               "mutmut does not mutate decorated functions (the verdict properties) nor module constants (the "
               "named tolerances); these edits are applied one at a time and the same tests run.", "",
               "| file | mutant | result |", "|---|---|---|"]
     lines += [f"| {hm.path} | {hm.what} | {status} |" for hm, status in hand]
-    survivors = [m for m in mutants if m.status not in STATUS_DETECTED]
-    lines += ["", f"## Mutants not detected ({len(survivors)})", ""]
+    survivors = [m for m in mutants if m.status not in STATUS_DETECTED and not m.verdict.startswith(MESSAGE)]
+    messages = [m for m in mutants if m.verdict.startswith(MESSAGE)]
+    lines += ["", f"## Mutants not detected ({len(survivors)}, and {len(messages)} error-message texts)", ""]
     if not survivors:
         lines.append("None.")
     for function in sorted({m.function for m in survivors}):
@@ -296,6 +406,9 @@ def render(summary: Summary, command: str) -> str:
             plus = [ln for ln in m.diff.splitlines() if ln.startswith(("+", "-")) and not ln.startswith(("+++", "---"))]
             verdict = m.verdict or "**unexplained**"
             lines += [f"- `{m.name}` ({m.status}): {verdict}", "", "  ```diff", *[f"  {ln}" for ln in plus], "  ```", ""]
+    if messages:
+        lines += ["### Error-message texts", "", "Only the characters of an error message change (XX…XX, case); the "
+                  "tests match the message's content:", "", ", ".join(f"`{m.name}`" for m in messages), ""]
     used = {m.key for m in survivors}
     stale = sorted(set(VERDICTS) - used)
     if stale:
@@ -311,26 +424,35 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--max-children", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--keep", action="store_true", help="reuse the work directory and mutmut's cached results")
     ap.add_argument("--skip-hand", action="store_true", help="skip the hand mutants (quicker, for development)")
+    ap.add_argument("--only", nargs="+", metavar="GLOB", help="mutate only these of SELECTION (development)")
+    ap.add_argument("--report-only", action="store_true", help="re-read the results in --workdir, run nothing")
     args = ap.parse_args(argv)
     config = _config()
     _check_selection(config)
+    global SELECTION
+    if args.only:
+        SELECTION = tuple(args.only)
     work = args.workdir.resolve()
-    if work.exists() and not args.keep:
-        shutil.rmtree(work)
-    copy_tree(work)
-    summary = Summary()
-    summary.seconds_mutmut = run_mutmut(work, args.max_children)
+    files = test_selection(config)
+    summary = Summary(tests=files)
+    if not args.report_only:
+        if work.exists() and not args.keep:
+            shutil.rmtree(work)
+        copy_tree(work)
+        write_selection(work, files)
+        summary.seconds_mutmut = run_mutmut(work, args.max_children)
     summary.mutants = read_results(work)
-    if not args.skip_hand:
+    if not (args.skip_hand or args.report_only):
         start = time.monotonic()
-        summary.hand = run_hand_mutants(work, config)
+        summary.hand = run_hand_mutants(work, config, files)
         summary.seconds_hand = time.monotonic() - start
     command = "nice python benchmarks/mutation.py" + (f" --max-children {args.max_children}")
     args.out.write_text(render(summary, command), encoding="utf-8")
-    detected, equivalent, total = score(summary.mutants, summary.hand)
+    c = score(summary.mutants, summary.hand)
     unexplained = [m for m in summary.mutants if m.status not in STATUS_DETECTED and not m.verdict]
-    print(f"{detected}/{total - equivalent} non-equivalent mutants detected "
-          f"({100.0 * detected / max(total - equivalent, 1):.1f} %); {len(unexplained)} unexplained; wrote {args.out}")
+    print(f"{c['detected']} of {c['total']} mutants detected, {c['equivalent']} equivalent, {c['message']} message "
+          f"texts: {percent(c):.1f} % ({percent(c, strict=True):.1f} % strict); {len(unexplained)} unexplained; "
+          f"wrote {args.out}")
     return 1 if unexplained else 0
 
 

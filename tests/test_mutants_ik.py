@@ -1,0 +1,367 @@
+"""ref_impl.ik: tests that kill mutants the IK tests leave alive (rotations next to 0 and π, the
+trajectories' geometry and step counts, the guards' branches, the solver's result fields).
+
+Statuses and guard names are compared as text, which also holds for string-valued enums.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import ref_impl as ri
+from ref_impl import ik
+from ref_impl.tolerances import CHAIN_REL, EPS, FK_ROT_ATOL, fk_atol_mm
+
+ROBOT = ri.IRB1400.with_gripper(150.0)
+DELTA = ri.minimal_increment()
+Q0 = np.array([0.2, 0.1, -0.3, 0.5, 0.8, -0.4])
+
+
+def _pose(q):
+    return ri.forward_kinematics(ROBOT, q)
+
+
+def _exp(u, t):
+    u = np.asarray(u, dtype=float) / np.linalg.norm(u)
+    return ri.axis_angle_matrix(u, t)[:3, :3]
+
+
+# -- rotations ------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("u", [(0.6, -0.8, 0.0), (-0.36, 0.48, 0.8), (0.0, 0.0, -1.0), (1.0, 2.0, -2.0)])
+@pytest.mark.parametrize("t", [1e-7, 0.3, 2.0, math.pi - 0.05, math.pi - 1e-6])
+def test_rotation_log_is_the_rotation_vector(u, t):
+    u = np.asarray(u) / np.linalg.norm(u)
+    w = ik.rotation_log(_exp(u, t))
+    assert w.shape == (3,)
+    # the angle to 16 u relative, the axis to 16 u relative below π − 0.01 and to √u next to π
+    assert abs(np.linalg.norm(w) - t) <= 16 * EPS * t
+    axis_tol = 16 * EPS if t < math.pi - 0.01 else 4 * math.sqrt(EPS)
+    assert np.abs(w / np.linalg.norm(w) - u).max() <= axis_tol, (w / np.linalg.norm(w), u)
+    assert np.abs(ik.rotation_exp(w) - _exp(u, t)).max() <= 16 * CHAIN_REL
+
+
+def test_rotation_log_of_the_identity_and_of_pi():
+    assert np.array_equal(ik.rotation_log(np.eye(3)), np.zeros(3))
+    assert np.array_equal(ik.rotation_log(np.eye(3, dtype=int)), np.zeros(3))
+    w = ik.rotation_log(np.diag([1.0, -1.0, -1.0]))                 # π about x
+    assert np.abs(np.abs(w) - [math.pi, 0, 0]).max() <= 4 * EPS
+    batch = ik.rotation_log(np.stack([np.eye(3), np.diag([-1.0, 1.0, -1.0]), _exp((0, 0, 1), 0.5)]))
+    assert batch.shape == (3, 3) and np.abs(np.abs(batch[1]) - [0, math.pi, 0]).max() <= 4 * EPS
+    assert np.abs(batch[2] - [0, 0, 0.5]).max() <= 4 * EPS
+
+
+def test_rotation_exp_of_any_axis():
+    for w in ([0.5, 0.0, 0.0], [0.0, -0.3, 0.4], [1e-9, 2e-9, -2e-9], [0.0, 0.0, 0.0]):
+        w = np.array(w)
+        t = np.linalg.norm(w)
+        expected = _exp(w, t) if t > 0 else np.eye(3)
+        assert np.abs(ik.rotation_exp(w) - expected).max() <= 4 * FK_ROT_ATOL
+    assert ik.rotation_exp(np.zeros((4, 3))).shape == (4, 3, 3)
+
+
+def test_pose_error_in_the_frame_of_the_current_pose():
+    T = _pose(Q0)
+    target = T.copy()
+    target[:3, 3] += [1.0, 2.0, 3.0]
+    target[:3, :3] = T[:3, :3] @ _exp((0, 1, 0), 0.2)
+    e = ik.pose_error(T, target)
+    assert np.abs(e[:3] - T[:3, :3].T @ [1.0, 2.0, 3.0]).max() <= fk_atol_mm(ROBOT)
+    assert np.abs(e[3:] - [0, 0.2, 0]).max() <= 16 * CHAIN_REL
+
+
+# -- trajectories ---------------------------------------------------------------------------
+
+def _rigid(T: np.ndarray) -> bool:
+    R = T[..., :3, :3]
+    return bool(np.all(T[..., 3, :] == [0, 0, 0, 1]) and np.abs(np.swapaxes(R, -1, -2) @ R - np.eye(3)).max() <= 1e-12)
+
+
+def test_lin_step_counts_and_pure_reorientations():
+    X0 = _pose(Q0) @ ri.gripper_matrix(ROBOT)
+    turned = X0.copy()
+    turned[:3, :3] = X0[:3, :3] @ _exp((1, 0, 0), 0.3)
+    with pytest.raises(ValueError, match="^a pure reorientation needs angular_speed"):
+        ik.lin_trajectory(ROBOT, Q0, turned, 100.0, 0.01)
+    T = ik.lin_trajectory(ROBOT, Q0, turned, 100.0, 0.01, angular_speed=1.0)     # 0.3 rad at 1 rad/s: 30 steps
+    assert len(T) == 30 and _rigid(T)
+    assert np.array_equal(T[-1], turned @ np.linalg.inv(ri.gripper_matrix(ROBOT)))
+    moved = X0.copy()
+    moved[:3, 3] += [0.0, 0.0, 1.0]
+    assert len(ik.lin_trajectory(ROBOT, Q0, moved, 100.0, 0.5)) == 1                # 1 mm in less than one step
+    slow_turn = moved.copy()
+    slow_turn[:3, :3] = turned[:3, :3]
+    assert len(ik.lin_trajectory(ROBOT, Q0, slow_turn, 100.0, 0.01, angular_speed=1.0)) == 30   # the turn dominates
+    with pytest.raises(ValueError, match="^the trajectory has zero length"):
+        ik.lin_trajectory(ROBOT, Q0, X0, 100.0, 0.01)
+    with pytest.raises(ValueError, match="^angular_speed must be"):
+        ik.lin_trajectory(ROBOT, Q0, turned, 100.0, 0.01, angular_speed=-1.0)
+    with pytest.raises(ValueError, match="^theta_start must"):
+        ik.lin_trajectory(ROBOT, np.zeros(5), turned, 100.0, 0.01)
+
+
+def _circle_poses(radius=80.0, sweep_deg=270.0, mid_frac=0.4):
+    """Start pose X0 (gripper) at Q0, and mid/end poses on a circle through its position."""
+    X0 = _pose(Q0) @ ri.gripper_matrix(ROBOT)
+    c = X0[:3, 3] + np.array([radius, 0.0, 0.0])
+    nhat = np.array([0.0, 0.6, 0.8])
+    r0 = X0[:3, 3] - c
+    def at(angle):
+        X = X0.copy()
+        X[:3, 3] = c + _exp(nhat, angle) @ r0
+        return X
+    sweep = math.radians(sweep_deg)
+    Xm, X1 = at(mid_frac * sweep), at(sweep)
+    X1[:3, :3] = X0[:3, :3] @ _exp((0, 0, 1), 0.4)
+    return X0, Xm, X1, c, nhat, sweep
+
+
+@pytest.mark.parametrize("sweep_deg", [60.0, 200.0, 300.0])
+def test_circ_follows_the_arc_through_the_mid_point(sweep_deg):
+    X0, Xm, X1, c, nhat, sweep = _circle_poses(sweep_deg=sweep_deg)
+    speed, dt = 200.0, 0.01                                   # 2 mm per via-point
+    T = ik.circ_trajectory(ROBOT, Q0, Xm, X1, speed, dt)      # the default frame: the gripper
+    X = T @ ri.gripper_matrix(ROBOT)
+    assert len(T) == math.ceil(80.0 * sweep / (speed * dt) * (1 - ik.STEP_RTOL)) and _rigid(T)
+    assert np.array_equal(T[-1], X1 @ np.linalg.inv(ri.gripper_matrix(ROBOT)))
+    radius = np.linalg.norm(X[:, :3, 3] - c, axis=1)
+    assert np.abs(radius - 80.0).max() <= 1e-9
+    angles = np.unwrap(np.arctan2(np.cross(X0[:3, 3] - c, X[:, :3, 3] - c) @ nhat,
+                                  (X[:, :3, 3] - c) @ (X0[:3, 3] - c)))
+    assert np.all(np.diff(angles) > 0) and abs(angles[-1] - sweep) <= 1e-9
+    flange = ik.circ_trajectory(ROBOT, Q0, Xm @ np.linalg.inv(ri.gripper_matrix(ROBOT)),
+                                X1 @ np.linalg.inv(ri.gripper_matrix(ROBOT)), speed, dt, frame="flange")
+    assert np.array_equal(flange[-1], X1 @ np.linalg.inv(ri.gripper_matrix(ROBOT)))
+
+
+def test_circ_collinearity_is_relative_to_the_chord_lengths():
+    X0 = _pose(Q0) @ ri.gripper_matrix(ROBOT)
+    a = X0[:3, 3]
+
+    def poses(sine):
+        Xm, X1 = X0.copy(), X0.copy()
+        Xm[:3, 3] = a + [100.0, 0.0, 0.0]
+        X1[:3, 3] = a + 100.0 * np.array([math.sqrt(1 - sine ** 2), sine, 0.0])    # |ab| = |ac| = 100
+        return Xm, X1
+
+    with pytest.raises(ValueError, match="^(pose_mid: )?the start, mid and end positions of a CIRC must not be collinear"):
+        ik.circ_trajectory(ROBOT, Q0, *poses(1e-14), 100.0, 0.01)
+    assert len(ik.circ_trajectory(ROBOT, Q0, *poses(1e-9), 1e6, 0.01)) >= 1
+    with pytest.raises(ValueError, match="^pose_mid must be"):
+        ik.circ_trajectory(ROBOT, Q0, np.eye(3), X0, 100.0, 0.01)
+    with pytest.raises(ValueError, match="^pose_end must be"):
+        ik.circ_trajectory(ROBOT, Q0, X0, np.eye(3), 100.0, 0.01)
+    with pytest.raises(ValueError, match="^speed must be"):
+        ik.circ_trajectory(ROBOT, Q0, *poses(0.5), 0.0, 0.01)
+    with pytest.raises(ValueError, match="^dt must be"):
+        ik.circ_trajectory(ROBOT, Q0, *poses(0.5), 100.0, -1.0)
+    with pytest.raises(ValueError, match="^theta_start must"):
+        ik.circ_trajectory(ROBOT, np.zeros(7), *poses(0.5), 100.0, 0.01)
+
+
+@pytest.mark.parametrize("deviation", [5e-9, 2e-6, 0.5])
+def test_a_pose_slightly_off_rigid_is_refused(deviation):
+    X = _pose(Q0) @ ri.gripper_matrix(ROBOT)
+    X[0, 0] *= 1 + deviation
+    with pytest.raises(ValueError, match="^pose_end must be a rigid transform"):
+        ik.lin_trajectory(ROBOT, Q0, X, 100.0, 0.01)
+
+
+def test_pose_checks_name_the_pose():
+    with pytest.raises(ValueError, match=r"^pose_end must be a \(4, 4\) homogeneous matrix \[mm\], got shape \(3, 3\)$"):
+        ik.lin_trajectory(ROBOT, Q0, np.eye(3), 100.0, 0.01)
+    bad = np.eye(4)
+    bad[0, 3] = math.nan
+    with pytest.raises(ValueError, match="^pose_end must be finite"):
+        ik.lin_trajectory(ROBOT, Q0, bad, 100.0, 0.01)
+    with pytest.raises(TypeError, match=r"^speed must be a positive number( \[mm/s\])?, got str"):
+        ik.lin_trajectory(ROBOT, Q0, bad, "fast", 0.01)
+
+
+# -- guards ---------------------------------------------------------------------------------
+
+def _guard(theta, inc=np.zeros(6), motion=np.zeros(6)):
+    return ik.apply_guards(ROBOT, np.asarray(theta, dtype=float), np.asarray(inc, dtype=float),
+                           np.asarray(motion, dtype=float), DELTA, DELTA)
+
+
+def test_each_theta3_locus_guard_is_named_and_uses_joint_3s_history():
+    star, other = ri.theta3_star_roots(ROBOT)
+    for locus, name in ((star, "theta3_star"), (other, "theta3_star-pi")):
+        theta = np.array([0.0, 0.3, locus + 0.1 * DELTA, 0.0, 0.7, 0.0])
+        inc = np.array([9.0, 9.0, 0.0, 9.0, 9.0, 9.0])         # every other joint moved: joint 3 did not
+        motion = np.array([-9.0, -9.0, -1e-3, -9.0, -9.0, -9.0])
+        out, fired = _guard(theta, inc, motion)
+        assert [str(f) for f in fired] == [name]
+        assert out[2] == pytest.approx(locus + DELTA, abs=4 * EPS)   # −sign(motion of joint 3) = +1
+        out, _ = _guard(theta, np.array([0, 0, 2e-3, 0, 0, 0.0]), motion)
+        assert out[2] == pytest.approx(locus - DELTA, abs=4 * EPS)   # the increment wins over the motion
+        out, _ = _guard(theta + np.eye(6)[2] * 2 * math.pi, inc, motion)     # one turn further: same locus
+        assert out[2] == pytest.approx(locus + DELTA + 2 * math.pi, abs=16 * EPS)
+
+
+def test_the_wrist_guard_uses_joint_5s_history_and_signed_zero():
+    out, fired = _guard([0, 0.3, 0.2, 0, -0.0, 0])
+    assert [str(f) for f in fired] == ["theta5_star"] and out[4] == DELTA           # exactly on it: the + side
+    out, _ = _guard([0, 0.3, 0.2, 0, 0.0, 0], motion=np.array([0, 0, 0, 0, 1e-3, 0.0]))
+    assert out[4] == -DELTA
+    out, _ = _guard([0, 0.3, 0.2, 0, 0.0, 0], motion=np.array([0, 0, 0, 1e-3, 0.0, 0.0]))
+    assert out[4] == DELTA                                                              # joint 4's motion is not 5's
+    out, _ = _guard([0, 0.3, 0.2, 0, math.pi - 0.1 * DELTA, 0])                      # θ'5 = π is singular too
+    assert out[4] == pytest.approx(math.pi - DELTA, abs=4 * EPS)
+    out, fired = _guard([0, 0.3, 0.2, 0, 1.5 * DELTA, 0])
+    assert fired == [] and out[4] == 1.5 * DELTA
+
+
+def test_guard_error_bound_is_the_documented_sum():
+    mm, rad = ik.guard_error_bound(ROBOT, 2e-5, 3e-5)
+    R = math.hypot(ROBOT.l3, ROBOT.lambda4)
+    assert mm == pytest.approx(2e-5 * (R + ROBOT.lambda6) + 3e-5 * ROBOT.lambda6, rel=4 * EPS)
+    assert rad == pytest.approx(5e-5, rel=4 * EPS)
+
+
+# -- reachability, steps and results --------------------------------------------------------
+
+def test_every_pose_of_the_fk_is_reachable_and_far_ones_are_not(rng):
+    q = rng.uniform(-math.pi, math.pi, size=(300, 6))
+    for T in _pose(q):
+        ok, why = ik.wrist_centre_reachable(ROBOT, T)
+        assert ok and why == ""
+    far = _pose(Q0)
+    far[:3, 3] = [0.0, 0.0, 5000.0]
+    ok, why = ik.wrist_centre_reachable(ROBOT, far)
+    assert not ok and why.startswith("the wrist centre is ") and "outside the reachable" in why
+
+
+def _solve(method="guarded", d=(20.0, -10.0, 15.0), **opts):
+    T1 = _pose(Q0)
+    T1[:3, 3] += d
+    poses = ik.lin_trajectory(ROBOT, Q0, T1, 250.0, 0.004, frame="flange")
+    return poses, ik.solve_trajectory(ROBOT, Q0, poses, method=method, **opts)
+
+
+def test_a_solved_trajectory_reports_every_field():
+    poses, res = _solve()
+    n = len(poses)
+    assert res.success and str(res.method) == "guarded" and res.failed_index is None
+    assert res.message == f"all {n} via-points solved"
+    assert [str(s) for s in res.status] == ["converged"] * n
+    assert res.iterations.dtype.kind == "i" and np.all(res.iterations >= 1) and np.all(res.iterations <= 5)
+    path = np.vstack([Q0, res.theta])
+    assert np.array_equal(res.joint_step, np.abs(np.diff(path, axis=0)).max(axis=1))
+    e = ik.pose_error(_pose(res.theta), poses)
+    assert np.array_equal(res.position_error_mm.shape, (n,)) and np.all(res.position_error_mm <= ik.DEFAULTS["tol_mm"])
+    assert np.all(res.orientation_error_rad <= ik.DEFAULTS["tol_rad"])
+    assert np.linalg.norm(e[:, :3], axis=1).max() <= ik.DEFAULTS["tol_mm"]
+    assert np.array_equal(res.guard_events, np.zeros(n)) and res.guard_events.dtype.kind == "i"
+    assert [list(f) for f in res.guards_fired] == [[]] * n
+
+
+def test_a_failed_trajectory_keeps_the_fields_of_the_via_points_before():
+    T1 = _pose(Q0)
+    T1[:3, 3] += [10.0, 0.0, 0.0]
+    poses = ik.lin_trajectory(ROBOT, Q0, T1, 250.0, 0.004, frame="flange")
+    far = _pose(Q0)
+    far[:3, 3] = [3000.0, 0.0, 500.0]
+    poses = np.concatenate([poses, far[None], poses[-1:]])
+    res = ik.solve_trajectory(ROBOT, Q0, poses, method="plain")
+    k = len(poses) - 2
+    assert str(res.method) == "plain" and res.failed_index == k and not res.success
+    assert [str(s) for s in res.status] == ["converged"] * k + ["unreachable", "not_reached"]
+    assert np.all(np.isfinite(res.position_error_mm[:k])) and np.all(np.isnan(res.position_error_mm[k:]))
+    assert np.all(np.isfinite(res.joint_step[:k])) and np.all(np.isnan(res.joint_step[k:]))
+    assert np.all(res.iterations[:k] >= 1) and res.iterations[k] == 0
+    assert len(res.guards_fired) == len(poses) and res.message.startswith(f"via-point {k}: unreachable: the wrist centre")
+
+
+def test_a_guarded_via_point_counts_its_guards_and_iterations():
+    q0 = np.zeros(6)
+    T1 = _pose(q0)
+    T1[:3, 3] += [0.0, 0.0, -20.0]
+    poses = ik.lin_trajectory(ROBOT, q0, T1, 250.0, 0.004, frame="flange")
+    res = ik.solve_trajectory(ROBOT, q0, poses, method="guarded")
+    assert res.success and res.guard_events[0] == 1 and [str(g) for g in res.guards_fired[0]] == ["theta5_star"]
+    assert res.iterations[0] >= 2                                   # the guard's own iteration, then Newton's
+    assert str(res.status[0]) in ("converged", "converged_guarded")
+    assert np.all(res.theta[:, 4] != 0.0)
+
+
+def test_divergence_and_its_message():
+    _, res = _solve(method="plain", max_step=1e-6)
+    assert [str(s) for s in res.status][0] == "diverged" and res.failed_index == 0
+    assert res.message.startswith("via-point 0: diverged: an increment of ") and "exceeds max_step = 1e-06 rad" in res.message
+    assert res.iterations[0] == 0 and np.isfinite(res.position_error_mm[0])
+
+
+def test_the_joint_limits_are_checked_only_when_asked():
+    q0 = np.array([0.0, 0.1, 1.10, 0.0, 0.8, 0.0])                # θ'3 = 63°, limit 65°
+    T1 = _pose(q0)
+    T1[:3, 3] += [0.0, 0.0, 60.0]
+    poses = ik.lin_trajectory(ROBOT, q0, T1, 250.0, 0.004, frame="flange")
+    res = ik.solve_trajectory(ROBOT, q0, poses, method="plain")
+    k = res.failed_index
+    assert str(res.status[k]) == "joint_limits"
+    lim = ROBOT.limits_array[2]
+    assert f"[{lim[0]:.6g}, {lim[1]:.6g}]" in res.message
+    free = ik.solve_trajectory(ROBOT, q0, poses, method="plain", check_limits=False)
+    assert "joint_limits" not in [str(x) for x in free.status]
+    outside = ik.solve_trajectory(ROBOT, [0, 0, 2.0, 0, 0.8, 0], poses, method="plain", check_limits=False)
+    assert str(outside.method) == "plain"
+
+
+def test_the_step_rules_of_the_least_squares_baselines():
+    q = Q0.copy()
+    q[4] = 1e-4                                                      # near the wrist locus
+    J = ri.jacobian(ROBOT, q)
+    e = np.array([0.1, -0.2, 0.05, 1e-4, -2e-4, 3e-4])
+    for method, opts in (("dls", {}), ("dls", {"adaptive": True, "manipulability_threshold": 1e6}), ("svd", {})):
+        _, res = _solve(method=method, **opts)
+        assert res.success, (method, res.message)
+    s = np.array([1 / ROBOT.reach_mm] * 3 + [1.0] * 3)
+    Js, es = J * s[:, None], e * s
+    opts = ik.DEFAULTS | {"damping": 0.05}
+    lam = 0.05
+    expected = Js.T @ np.linalg.solve(Js @ Js.T + lam ** 2 * np.eye(6), es)
+    assert np.allclose(ik._step(ROBOT, "dls", J, e, opts), expected, rtol=1e-12, atol=0)
+    w = abs(np.linalg.det(Js))
+    lam = 0.05 * (1 - w / 1.0)
+    expected = Js.T @ np.linalg.solve(Js @ Js.T + lam ** 2 * np.eye(6), es)
+    got = ik._step(ROBOT, "dls", J, e, opts | {"adaptive": True, "manipulability_threshold": 1.0})
+    assert np.allclose(got, expected, rtol=1e-12, atol=0)
+    got = ik._step(ROBOT, "dls", J, e, opts | {"adaptive": True, "manipulability_threshold": w / 2})
+    assert np.allclose(got, Js.T @ np.linalg.solve(Js @ Js.T, es), rtol=1e-12, atol=0)   # above w0: no damping
+    U, sv, Vt = np.linalg.svd(Js)
+    keep = sv > 1e-3 * sv[0]
+    expected = Vt[keep].T @ ((U[:, keep].T @ es) / sv[keep])
+    assert keep.sum() == 5
+    assert np.allclose(ik._step(ROBOT, "svd", J, e, opts | {"sv_rtol": 1e-3}), expected, rtol=1e-12, atol=0)
+    assert np.allclose(ik._step(ROBOT, "plain", J, e, opts), np.linalg.solve(J, e), rtol=1e-12, atol=0)
+
+
+def test_joint_speed_check_ratios():
+    _, res = _solve()
+    dt, limits = 0.004, np.array([1.0, 2.0, 3.0, 4.0, 5.0, 6.0])
+    out = ik.joint_speed_check(Q0, res, dt, limits)
+    path = np.vstack([Q0, res.theta])
+    ratio = np.abs(np.diff(path, axis=0)) / (dt * limits)
+    assert np.allclose(out["ratio"], ratio, rtol=4 * EPS, atol=0) and out["max_ratio"] == pytest.approx(ratio.max())
+    exact = ik.joint_speed_check(Q0, res, dt, np.abs(np.diff(path, axis=0)).max(axis=0) / dt)
+    assert exact["ok"] and exact["over_limit_via_points"] == []          # a ratio of exactly 1 is within the limit
+    with pytest.raises(ValueError, match="^speed_limits must be 6 positive numbers"):
+        ik.joint_speed_check(Q0, res, dt, np.array([1.0, 1, 1, 1, 1, 0]))
+    with pytest.raises(ValueError, match="^dt must be"):
+        ik.joint_speed_check(Q0, res, 0.0, limits)
+    with pytest.raises(ValueError, match="^theta_start must"):
+        ik.joint_speed_check(np.zeros(5), res, dt, limits)
+    failed = ik.solve_trajectory(ROBOT, Q0, np.concatenate([_solve()[0][:2], np.eye(4)[None] * 0 + _far()]),
+                                 method="plain")
+    out = ik.joint_speed_check(Q0, failed, dt, np.full(6, 1e-6))
+    assert out["over_limit_via_points"] == [0, 1] and not out["ok"] and np.isnan(out["ratio"][2]).all()
+
+
+def _far():
+    far = _pose(Q0)
+    far[:3, 3] = [3000.0, 0.0, 500.0]
+    return far[None]
