@@ -1,4 +1,5 @@
-"""crosscheck.compare's verdicts at their boundaries: tests that kill mutants of Record and its helpers.
+"""crosscheck.compare's verdicts at their boundaries, and every field of a record recomputed
+independently: tests that kill mutants of Record, compare() and its helpers.
 
 mutmut does not mutate properties (jac_ok, det_ok, near_ok, ok); benchmarks/mutation.py applies
 hand mutants to them, and these tests are what kill those: each threshold is met exactly and then
@@ -12,8 +13,11 @@ import math
 import numpy as np
 import pytest
 
+import ref_impl as ri
 from crosscheck import compare
+from crosscheck import libraries as lib
 from crosscheck import samples as smp
+from ref_impl.tolerances import RANK_RTOL, SV_REL, det_rounding_bound, jacobian_det_atol, sv_product_atol
 
 
 def _record(**kw) -> compare.Record:
@@ -111,3 +115,123 @@ def test_sign_ok_compares_plus_and_minus_of_each_level_and_base():
     s2 = dataclasses.replace(s, factors=("wrist", "elbow"))            # order 2: same sign on both sides
     assert not compare._sign_ok(s2, det, keep)
     assert compare._sign_ok(s2, np.abs(det), keep)
+
+
+# --- compare() on a real provider: every field recomputed independently -----------------------------
+
+
+@pytest.fixture(scope="module")
+def pin_sets():
+    robot = ri.IRB1400
+    rng = np.random.default_rng(7)
+    sets = {s.name: s for s in [smp.random_set(robot, 60, rng)] + smp.near_singular_sets(robot, rng, n_base=3)}
+    return robot, lib.get("pinocchio").reference_provider(robot), sets
+
+
+def _slope_fit(s, det, keep):
+    out = []
+    for b in np.unique(s.base):
+        for side in (1, -1):
+            k = keep & (s.base == b) & (np.sign(s.eps) == side)
+            if k.sum() >= 3:
+                out.append(np.polyfit(np.log10(np.abs(s.eps[k])), np.log10(np.abs(det[k])), 1)[0])
+    return np.array(out)
+
+
+def test_a_random_record_carries_its_provider_and_measurements(pin_sets):
+    robot, p, sets = pin_sets
+    s = sets["random"]
+    rec = compare.compare(robot, p, s)
+    T, J = p.fk(s.q), p.jacobian(s.q)
+    T_ref, J_ref = ri.forward_kinematics(robot, s.q), ri.jacobian(robot, s.q)
+    assert (rec.robot, rec.library, rec.path, rec.sample_set, rec.n) == ("irb1400", p.library, p.path, "random", 60)
+    assert rec.tolerance_note == p.tolerance_note and rec.float32_origins is False and rec.near == {}
+    assert rec.lin_atol_mm == p.jac_atol[0, 0] and rec.ang_atol == p.jac_atol[3, 0]
+    assert rec.fk_pos_max_mm == np.abs(T[:, :3, 3] - T_ref[:, :3, 3]).max()
+    assert rec.fk_rot_max == np.abs(T[:, :3, :3] - T_ref[:, :3, :3]).max()
+    err = np.abs(J - J_ref)
+    lin, ang = err[:, :3].max(axis=(1, 2)), err[:, 3:].max(axis=(1, 2))
+    assert rec.lin_max_mm == lin.max() and rec.ang_max == ang.max()
+    assert rec.lin_p99_mm == np.percentile(lin, 99) and rec.ang_p99 == np.percentile(ang, 99)
+    rel = np.linalg.norm(J - J_ref, axis=(1, 2)) / np.linalg.norm(J_ref, axis=(1, 2))
+    assert rec.rel_fro_max == rel.max()
+    det41 = ri.jacobian_det(robot, s.q)
+    d41 = jacobian_det_atol(robot, ri.singular_factors(robot, s.q))
+    lu = np.abs(np.linalg.det(J) - det41) / (det_rounding_bound(J, p.jac_atol) + d41)
+    sv = np.linalg.svd(J, compute_uv=False)
+    svr = np.abs(np.prod(sv, axis=-1) - np.abs(det41)) / (sv_product_atol(sv, p.jac_atol) + d41)
+    assert rec.det_lu_ratio_max == lu.max() and rec.det_sv_ratio_max == svr.max()
+    same = compare.compare(robot, p, s, (T_ref, J_ref))
+    assert same.lin_max_mm == rec.lin_max_mm and same.det_lu_ratio_max == rec.det_lu_ratio_max
+
+
+@pytest.mark.parametrize("name", ["wrist", "elbow(1)", "wrist+elbow(1)"])
+def test_near_singular_statistics_recomputed(pin_sets, name):
+    robot, p, sets = pin_sets
+    s = sets[name]
+    rec = compare.compare(robot, p, s)
+    near = rec.near
+    J = p.jacobian(s.q)
+    det41 = ri.jacobian_det(robot, s.q)
+    d41 = jacobian_det_atol(robot, ri.singular_factors(robot, s.q))
+    det_lu = np.linalg.det(J)
+    lu_atol = det_rounding_bound(J, p.jac_atol) + d41
+    fit = (s.eps != 0) & (np.abs(s.eps) <= compare.SLOPE_FIT_MAX_EPS)
+    near_mask = np.abs(s.eps) <= compare.SLOPE_FIT_MAX_EPS
+    resolved = np.abs(det_lu) >= compare.RESOLVED * lu_atol
+    slope41, slope_lib = _slope_fit(s, det41, fit), _slope_fit(s, det_lu, fit & resolved)
+    Jd = ri.dimensionless_jacobian(robot, J)
+    sv = np.linalg.svd(Jd, compute_uv=False)
+    entry = ri.dimensionless_jacobian(robot, np.repeat(p.jac_atol, 6, axis=1))
+    bound = float(np.sqrt(np.sum(entry ** 2)) + SV_REL * sv[:, 0].max())
+    rank = np.sum(sv > RANK_RTOL * sv[:, :1], axis=-1)
+    full = ((np.abs(det41) - d41) / robot.reach_mm ** 3) / sv[:, 0] ** 5 > 2 * RANK_RTOL * sv[:, 0]
+    zero = s.eps == 0
+    levels = np.unique(np.abs(s.eps[~zero]))
+    lin = np.abs(J - ri.jacobian(robot, s.q))[:, :3].max(axis=(1, 2))
+    expected = {
+        "order": s.order, "within_limits": float(s.within_limits.mean()),
+        "slope41_min": float(slope41.min()), "slope41_max": float(slope41.max()), "slope41_ok": True,
+        "slope_lib_min": float(slope_lib.min()) if slope_lib.size else math.nan,
+        "slope_lib_max": float(slope_lib.max()) if slope_lib.size else math.nan, "slope_lib_ok": True,
+        "sign41_ok": True, "sign_lib_ok": True,
+        "rank_at_zero": [5] if s.order == 1 else sorted({int(r) for r in rank[zero]}),
+        "sigma_min_at_zero": float(sv[zero, -1].max()), "sigma_min_at_zero_bound": bound,
+        "sigma_min_at_zero_ok": True, "rank_full_checked": int(full.sum()), "rank_full_ok": True,
+        "eps": [float(e) for e in levels],
+        "sigma_min": [float(np.median(sv[np.abs(s.eps) == e, -1])) for e in levels],
+        "abs_det41": [float(np.median(np.abs(det41[np.abs(s.eps) == e]))) for e in levels],
+        "abs_det_lu": [float(np.median(np.abs(det_lu[np.abs(s.eps) == e]))) for e in levels],
+        "lin_err_max": [float(lin[np.abs(s.eps) == e].max()) for e in levels],
+    }
+    assert set(near) == set(expected)
+    for k, v in expected.items():
+        got = near[k]
+        if isinstance(v, float) and math.isnan(v):
+            assert math.isnan(got), k
+        else:
+            assert got == v, (k, got, v)
+    assert int(full.sum()) > 0 and near["rank_at_zero"] == sorted({int(r) for r in rank[zero]})
+    assert compare._sign_ok(s, det41, near_mask & (np.abs(det41) > d41))
+    assert rec.ok and rec.failures() == []
+
+
+def test_slopes_read_both_sides_separately():
+    eps = np.concatenate([np.logspace(-8, -5, 4), -np.logspace(-8, -5, 4)])
+    det = np.where(eps > 0, 3 * eps, 5 * np.abs(eps) ** 2)          # slope 1 on the + side, 2 on the − side
+    slopes = compare._slopes(eps, det, np.zeros(8, int), np.ones(8, bool))
+    assert np.allclose(slopes, [1.0, 2.0], rtol=0, atol=1e-9)
+
+
+def test_sign_ok_needs_the_product_not_the_ratio():
+    e = np.array([1e-6, -1e-6])
+    s = smp.SampleSet("wrist", np.zeros((2, 6)), ("wrist",), e, np.zeros(2, int))
+    assert compare._sign_ok(s, np.array([2.0, -3.0]), np.ones(2, bool))
+    assert not compare._sign_ok(s, np.array([2.0, 3.0]), np.ones(2, bool))
+    s0 = smp.SampleSet("wrist", np.zeros((2, 6)), ("wrist",), e, np.zeros(2, int))
+    assert not compare._sign_ok(s0, np.array([2.0, 0.0]), np.ones(2, bool))       # a zero det has no sign
+
+
+def test_crosscheck_result_joins_the_failed_checks_of_a_record():
+    bad = _record(sample_set="wrist", lin_max_mm=2.0, det_sv_ratio_max=2.0)
+    assert compare.CrosscheckResult("r", 1, 1, [bad]).failures() == ["r/lib/p/wrist: jacobian, det"]
