@@ -531,7 +531,19 @@ def _candidate(robot: ri.Robot, zero: LocusZero, rng: np.random.Generator) -> De
                 or abs(ri.singular_distances(robot, th)[zero.locus.factor]) < ENDS_OFF_LOCUS_MIN):
             return None
         ends.append(th)
-    return Design(zero, q, direction, side, L, rate, ends[0], ends[1], how)
+    d = Design(zero, q, direction, side, L, rate, ends[0], ends[1], how)
+    return d if _lines_reachable(robot, Ts, d) else None
+
+
+def _lines_reachable(robot: ri.Robot, Ts: np.ndarray, d: Design) -> bool:
+    """Every via-point (1 mm apart, as the LINs are) of the THROUGH line Ts ± L·direction and of the
+    FROM line Ts + [0, L]·leave has its wrist centre at a reachable distance (`ik.wrist_centre_reachable`):
+    a LIN about a stretched arm must not leave the workspace, or the scenario tests the design, not the IK."""
+    for direction, lo in ((d.direction, -d.half_length), (d.leave, 0)):
+        for s in np.arange(lo, d.half_length + 1):
+            if not ik.wrist_centre_reachable(robot, _shifted(Ts, s * direction))[0]:
+                return False
+    return True
 
 
 def _check_seed(seed: object) -> int:

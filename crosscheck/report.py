@@ -433,8 +433,8 @@ def render_accuracy(result, figure: str) -> tuple[str, str]:
             f"Findings (computed from the table): the printed elbow factor loses up to {printed_elbow:.2g} relative "
             f"(cancellation), the distance form stays within {few:.2g}u on the wrist and elbow factors; near θ'5 = 0 "
             f"the LU determinant stays within {lu_wrist:.3g}u while the singular-value product reaches {sv_wrist:.3g}u; "
-            f"near Θ'3** every way is within {shoulder_ratio:.2g}× the conditioning bound, because Θ'3** itself is "
-            "a computed double.\n\n"
+            f"near Θ'3** every way stays within {shoulder_ratio:.2g}× the conditioning bound, and none can do "
+            "better than that bound there: Θ'3** itself is a computed double.\n\n"
             + accuracy.render_markdown(list(result.rows)) + f"\n![relative error against ε](figures/{figure})\n\n"
             + environment_block(accuracy.DEFAULT_SEED))
     return text, verdict

@@ -636,7 +636,10 @@ def _loci_check(robot: ri.Robot, q_random: np.ndarray, libraries: Sequence[str] 
                 failures.append(f"{locus}: witness {np.round(q, 6).tolist()} outside the limits")
             ratios = {}
             for name in names:
-                J = lib.get(name).reference_provider(robot).jacobian(q[None])
+                provider = lib.get(name).reference_provider(robot)
+                if provider.jacobian is None:              # an FK-only library (OPW) has no rank to show
+                    continue
+                J = provider.jacobian(q[None])
                 sv = np.linalg.svd(ri.dimensionless_jacobian(robot, J), compute_uv=False)[0]
                 ratios[name] = float(sv[-1] / sv[0])
                 compared += 1
@@ -660,18 +663,21 @@ def _loci_check(robot: ri.Robot, q_random: np.ndarray, libraries: Sequence[str] 
 def _ik_check(robot: ri.Robot) -> Check:
     from . import ik_scenarios as sc
     try:
-        scen = sc.scenarios(robot)
-        records = [r for s in scen for r in sc.run_scenario(robot, s)]
+        result = sc.run_all(robot)
     except (RuntimeError, ValueError) as exc:
         msg = " ".join(str(exc).split())
         return Check("ik", False, 0, f"scenario design failed: {msg}", failures=(f"scenario design: {msg}",))
-    guarded = [r for r in records if r.method == "guarded"]
-    failures = tuple(f"guarded IK on {r.scenario}: {r.message}" for r in guarded if not r.success)
-    baselines = {r.method: sum(not x.success for x in records if x.method == r.method) for r in records
-                 if r.method != "guarded"}
-    through = sum(s.singular_via_point is not None for s in scen)
-    summary = (f"guarded IK solves {sum(r.success for r in guarded)} of {len(guarded)} LINs ({through} through a "
-               f"singular via-point); baselines failing: " + ", ".join(f"{m} {k}" for m, k in baselines.items()))
+    records = list(result.records)
+    guarded = [r for r in records if r.method == sc.GUARDED]
+    # judged as the scenarios judge them: every LIN on or through a locus and every random LIN must be
+    # solved within the gripper bound; the LINs 1 mm beside a locus are reported, not judged
+    failures = tuple(f"ik: {f}" for f in result.failures)
+    baselines = {m: sum(not x.success for x in result.singular(m)) for m in sc.METHODS if m != sc.GUARDED}
+    singular = result.singular()
+    summary = (f"guarded IK solves {sum(r.success for r in singular)} of {len(singular)} LINs on or through a "
+               f"singular configuration ({sum(r.success for r in guarded)} of {len(guarded)} LINs in all, "
+               f"those 1 mm beside a locus reported, not judged); baselines failing on the singular ones: "
+               + ", ".join(f"{m} {k}" for m, k in baselines.items()))
     figures = {"scenarios": [{"scenario": r.scenario, "method": r.method, "success": r.success,
                               "max_position_error_mm": r.max_position_error_mm, "guard_events": r.guard_events}
                              for r in records], "baseline_failures": baselines}

@@ -20,7 +20,7 @@ from . import ik
 from .jacobian import closed_form_entries
 from .robot import N_JOINTS, Robot, as_joint_array, check_within_limits, require_robot
 from .singularities import _PI_HI, _PI_LO, _decimal_to_dd, _elbow_zeros_decimal, _forearm_radius, theta3_star_roots
-from .tolerances import (EPS, JACOBI_ORTHO_RTOL, POSE_DET_ATOL, POSE_ORTHO_ATOL, ROTATION_LOG_NEAR_PI_COS,
+from .tolerances import (WRIST_DISTANCE_REL, EPS, JACOBI_ORTHO_RTOL, POSE_DET_ATOL, POSE_ORTHO_ATOL, ROTATION_LOG_NEAR_PI_COS,
                          factor_atol_mm)
 
 try:                                   # numba is an optional accelerator, never required
@@ -459,7 +459,8 @@ def _reachable(P, X):
     R = math.hypot(l3, lam4)
     lo, hi = abs(l2 - R), abs(l2) + R
     da, db = math.hypot(r - l1, z), math.hypot(r + l1, z)
-    return (lo <= da <= hi) or (lo <= db <= hi)
+    atol = WRIST_DISTANCE_REL * (abs(l1) + abs(l2) + abs(l3) + abs(lam1) + abs(lam4) + abs(lam6))
+    return (lo - atol <= da <= hi + atol) or (lo - atol <= db <= hi + atol)
 
 
 @_njit()

@@ -19,7 +19,7 @@ from .jacobian import jacobian
 from .kinematics import axis_angle_matrix, forward_kinematics, gripper_matrix
 from .robot import Robot, as_joint_array, check_within_limits
 from .singularities import minimal_increment, singular_theta3_double_star, theta3_star_roots
-from .tolerances import (COLLINEAR_RTOL, IK_TOL_MM, IK_TOL_RAD, POSE_DET_ATOL, POSE_ORTHO_ATOL,
+from .tolerances import (WRIST_DISTANCE_REL, COLLINEAR_RTOL, IK_TOL_MM, IK_TOL_RAD, POSE_DET_ATOL, POSE_ORTHO_ATOL,
                          ROTATION_LOG_NEAR_PI_COS, STEP_RTOL, guard_increment_bounds)
 
 
@@ -477,7 +477,9 @@ def _wrist_centre(robot: Robot, T6: np.ndarray) -> tuple[bool, float, float, flo
     R = math.hypot(robot.l3, robot.lambda4)
     lo, hi = abs(robot.l2 - R), abs(robot.l2) + R
     d = (math.hypot(r - robot.l1, z), math.hypot(r + robot.l1, z))
-    return any(lo <= x <= hi for x in d), min(d), lo, hi
+    atol = WRIST_DISTANCE_REL * (abs(robot.l1) + abs(robot.l2) + abs(robot.l3) + abs(robot.lambda1)
+                                 + abs(robot.lambda4) + abs(robot.lambda6))
+    return any(lo - atol <= x <= hi + atol for x in d), min(d), lo, hi
 
 
 def _unreachable_detail(distance: float, lo: float, hi: float) -> str:

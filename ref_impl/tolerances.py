@@ -229,3 +229,10 @@ JACOBI_ORTHO_RTOL = 6 * EPS
 #: κ = EPS^(−1/2) ≈ 6.7·10⁷ fewer than half its digits are the problem's, and two float64 LUs
 #: (LAPACK's, ref_impl.accel's) can take different paths (iterations, divergence) from there.
 ILL_CONDITIONED_COND = EPS ** -0.5
+
+
+#: Rounding of the wrist-centre distance |O₁O₄| read from a computed flange pose T₆, relative to the
+#: arm's six lengths Σ|l₁, l₂, l₃, λ₁, λ₄, λ₆|: T₆'s translation and z₆ carry CHAIN_REL·reach and
+#: CHAIN_REL (so O₄ = p₆ − λ₆z₆ ≤ 2·CHAIN_REL·reach), the two hypot and the differences a few EPS·reach:
+#: 3·CHAIN_REL.  A pose on the stretched or folded arm (d = l₂ ± R exactly) is reachable within it.
+WRIST_DISTANCE_REL = 3 * CHAIN_REL

@@ -470,3 +470,20 @@ def test_fuzz_guards_and_helpers(data):
     reach = _check_call(ik.wrist_centre_reachable, ("robot", "T6"), robot, P)
     if reach is not None:
         assert isinstance(reach[0], bool)
+
+
+def test_a_pose_on_the_stretched_arm_is_reachable_within_rounding():
+    # a THROUGH LIN of the elbow locus passes the stretched arm, where |O1O4| = l2 + R exactly: the
+    # computed pose lies a few EPS·reach beyond it, and must count as reachable (twin: 1 µm beyond does not)
+    robot = ri.robots.catalogue()["kuka_kr6_r700_sixx"]
+    q = np.zeros(6)
+    q[2] = ri.theta3_star_roots(robot)[0]
+    T = ri.forward_kinematics(robot, q)
+    ok, why = ri.ik.wrist_centre_reachable(robot, T)
+    assert ok, why
+    z6 = T[:3, 2]
+    out = T.copy()
+    p4 = T[:3, 3] - robot.lambda6 * z6                        # shift O4 radially outwards by 1 µm
+    radial = p4 - np.array([robot.l1, 0.0, robot.lambda1])
+    out[:3, 3] += 1e-3 * radial / np.linalg.norm(radial)
+    assert not ri.ik.wrist_centre_reachable(robot, out)[0]
