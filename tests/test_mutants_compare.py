@@ -23,9 +23,19 @@ from ref_impl.tolerances import RANK_RTOL, SV_REL, det_rounding_bound, jacobian_
 def _record(**kw) -> compare.Record:
     base = dict(robot="r", library="lib", path="p", sample_set="random", n=1, fk_pos_max_mm=0.0, fk_rot_max=0.0,
                 fk_ok=True, lin_max_mm=1.0, ang_max=1.0, lin_atol_mm=1.0, ang_atol=1.0,
-                det_lu_ratio_max=1.0, det_sv_ratio_max=1.0)
+                det_lu_ratio_max=1.0, det_sv_ratio_max=1.0, jacobian_compared=True)
     base.update(kw)
     return compare.Record(**base)
+
+
+def _near(**kw) -> compare.NearStats:
+    base = dict(order=1, within_limits=1.0, slope41_min=1.0, slope41_max=1.0, slope41_ok=True, n_slopes_lib=1,
+                slope_lib_min=1.0, slope_lib_max=1.0, slope_lib_ok=True, sign41_ok=True, sign_lib_ok=True,
+                rank_at_zero=(5,), sigma_min_at_zero=0.0, sigma_min_at_zero_bound=1.0, sigma_min_at_zero_ok=True,
+                rank_full_checked=1, rank_full_ok=True, eps=(1e-6,), sigma_min=(1e-6,), abs_det41=(1.0,),
+                abs_det_lu=(1.0,), lin_err_max=(0.0,))
+    base.update(kw)
+    return compare.NearStats(**base)
 
 
 def _above(x: float) -> float:
@@ -59,7 +69,9 @@ def test_fk_failure_is_named_first_and_fails_the_record():
     rec = _record(fk_ok=False)
     assert not rec.ok and rec.failures() == ["fk"]
     rec = _record(fk_ok=False, lin_max_mm=2.0, det_lu_ratio_max=2.0)
-    assert rec.failures() == ["fk", "jacobian", "det"]
+    assert rec.failures() == ["fk"]                          # a wrong model stops at its FK
+    rec = _record(lin_max_mm=2.0, det_lu_ratio_max=2.0)
+    assert rec.failures() == ["jacobian", "det"]
 
 
 def test_chains_without_a_determinant_are_not_judged_on_it():
@@ -68,20 +80,20 @@ def test_chains_without_a_determinant_are_not_judged_on_it():
     assert not _record(has_det=True, det_lu_ratio_max=math.nan).det_ok
 
 
-def test_near_singular_checks_are_read_by_their_ok_suffix():
-    rec = _record(near={"order": 1, "slope41_ok": True, "sign_lib_ok": True, "rank_at_zero": [5]})
+def test_near_singular_checks_are_named_fields():
+    rec = _record(near=_near())
     assert rec.near_ok and rec.ok and rec.failures() == []
-    rec = _record(near={"order": 1, "slope41_ok": True, "sign_lib_ok": False, "rank_full_ok": False})
+    rec = _record(near=_near(sign_lib_ok=False, rank_full_ok=False))
     assert not rec.near_ok and not rec.ok
-    assert rec.failures() == ["sign_lib_ok", "rank_full_ok"]
+    assert rec.failures() == ["sign_lib", "rank_full"]
 
 
 def test_crosscheck_result_names_each_failing_record():
     good, bad = _record(), _record(sample_set="wrist", det_sv_ratio_max=2.0)
-    res = compare.CrosscheckResult("r", 1, 1, [good, bad])
+    res = compare.CrosscheckResult("r", 1, 1, (good, bad))
     assert not res.ok
-    assert res.failures() == ["r/lib/p/wrist: det"]
-    assert compare.CrosscheckResult("r", 1, 1, [good]).ok and compare.CrosscheckResult("r", 1, 1, [good]).failures() == []
+    assert [str(f) for f in res.failures()] == ["r/lib/p/wrist: det"]
+    assert compare.CrosscheckResult("r", 1, 1, (good,)).ok and compare.CrosscheckResult("r", 1, 1, (good,)).failures() == []
 
 
 # --- the near-singular helpers on data whose answers are known ----------------------------------------
@@ -145,7 +157,7 @@ def test_a_random_record_carries_its_provider_and_measurements(pin_sets):
     T, J = p.fk(s.q), p.jacobian(s.q)
     T_ref, J_ref = ri.forward_kinematics(robot, s.q), ri.jacobian(robot, s.q)
     assert (rec.robot, rec.library, rec.path, rec.sample_set, rec.n) == ("irb1400", p.library, p.path, "random", 60)
-    assert rec.tolerance_note == p.tolerance_note and rec.float32_origins is False and rec.near == {}
+    assert rec.tolerance_note == p.tolerance_note and rec.float32_origins is False and rec.near is None
     assert rec.lin_atol_mm == p.jac_atol[0, 0] and rec.ang_atol == p.jac_atol[3, 0]
     assert rec.fk_pos_max_mm == np.abs(T[:, :3, 3] - T_ref[:, :3, 3]).max()
     assert rec.fk_rot_max == np.abs(T[:, :3, :3] - T_ref[:, :3, :3]).max()
@@ -192,26 +204,27 @@ def test_near_singular_statistics_recomputed(pin_sets, name):
     expected = {
         "order": s.order, "within_limits": float(s.within_limits.mean()),
         "slope41_min": float(slope41.min()), "slope41_max": float(slope41.max()), "slope41_ok": True,
+        "n_slopes_lib": int(slope_lib.size),
         "slope_lib_min": float(slope_lib.min()) if slope_lib.size else math.nan,
         "slope_lib_max": float(slope_lib.max()) if slope_lib.size else math.nan, "slope_lib_ok": True,
         "sign41_ok": True, "sign_lib_ok": True,
-        "rank_at_zero": [5] if s.order == 1 else sorted({int(r) for r in rank[zero]}),
+        "rank_at_zero": (5,) if s.order == 1 else tuple(sorted({int(r) for r in rank[zero]})),
         "sigma_min_at_zero": float(sv[zero, -1].max()), "sigma_min_at_zero_bound": bound,
         "sigma_min_at_zero_ok": True, "rank_full_checked": int(full.sum()), "rank_full_ok": True,
-        "eps": [float(e) for e in levels],
-        "sigma_min": [float(np.median(sv[np.abs(s.eps) == e, -1])) for e in levels],
-        "abs_det41": [float(np.median(np.abs(det41[np.abs(s.eps) == e]))) for e in levels],
-        "abs_det_lu": [float(np.median(np.abs(det_lu[np.abs(s.eps) == e]))) for e in levels],
-        "lin_err_max": [float(lin[np.abs(s.eps) == e].max()) for e in levels],
+        "eps": tuple(float(e) for e in levels),
+        "sigma_min": tuple(float(np.median(sv[np.abs(s.eps) == e, -1])) for e in levels),
+        "abs_det41": tuple(float(np.median(np.abs(det41[np.abs(s.eps) == e]))) for e in levels),
+        "abs_det_lu": tuple(float(np.median(np.abs(det_lu[np.abs(s.eps) == e]))) for e in levels),
+        "lin_err_max": tuple(float(lin[np.abs(s.eps) == e].max()) for e in levels),
     }
-    assert set(near) == set(expected)
+    assert {f.name for f in dataclasses.fields(near)} == set(expected)
     for k, v in expected.items():
-        got = near[k]
+        got = getattr(near, k)
         if isinstance(v, float) and math.isnan(v):
             assert math.isnan(got), k
         else:
             assert got == v, (k, got, v)
-    assert int(full.sum()) > 0 and near["rank_at_zero"] == sorted({int(r) for r in rank[zero]})
+    assert int(full.sum()) > 0 and near.rank_at_zero == tuple(sorted({int(r) for r in rank[zero]}))
     assert compare._sign_ok(s, det41, near_mask & (np.abs(det41) > d41))
     assert rec.ok and rec.failures() == []
 
@@ -234,4 +247,4 @@ def test_sign_ok_needs_the_product_not_the_ratio():
 
 def test_crosscheck_result_joins_the_failed_checks_of_a_record():
     bad = _record(sample_set="wrist", lin_max_mm=2.0, det_sv_ratio_max=2.0)
-    assert compare.CrosscheckResult("r", 1, 1, [bad]).failures() == ["r/lib/p/wrist: jacobian, det"]
+    assert [str(f) for f in compare.CrosscheckResult("r", 1, 1, (bad,)).failures()] == ["r/lib/p/wrist: jacobian, det"]
