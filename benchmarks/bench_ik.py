@@ -45,6 +45,8 @@ METHODS = {
     "guarded+svd": ("guarded+svd", {}), "dls": ("dls", {}), "dls-adaptive": ("dls", {"adaptive": True, "damping": 0.05}),
     "svd": ("svd", {}),
 }
+#: Calls per timed run of a compiled LIN (a call is ~0.1 ms: 200 of them outlast the scheduler's noise).
+COMPILED_CALLS = 200
 #: Issue 15's goals.
 GOAL_PIN_RATIO, GOAL_GUARD_OVER_PLAIN = 10.0, 1.2
 
@@ -113,7 +115,8 @@ def solve_rows(lins: dict, repeat: int) -> list[Row]:
     rows = []
     for lin, (theta0, poses) in lins.items():
         for label, (method, opts) in METHODS.items():
-            for impl, solve, number in (("compiled", accel.solve_trajectory, 50), ("NumPy", ik.solve_trajectory, 1)):
+            for impl, solve, number in (("compiled", accel.solve_trajectory, COMPILED_CALLS),
+                                        ("NumPy", ik.solve_trajectory, 1)):
                 res = solve(ROBOT, theta0, poses, method=method, **opts)
                 status = "all solved" if res.success else f"{res.status[res.failed_index]} at {res.failed_index}"
                 t = per_call(lambda: solve(ROBOT, theta0, poses, method=method, **opts), repeat, number)
@@ -122,10 +125,10 @@ def solve_rows(lins: dict, repeat: int) -> list[Row]:
     return rows
 
 
-def kernel_time(theta0, poses, method, opts, repeat: int, number: int = 50) -> float:
+def kernel_time(theta0, poses, method, opts, repeat: int, number: int = 0) -> float:
     """The compiled part of one call alone: `accel._Run.execute` on arrays already checked."""
     run = accel._Run.prepare(ROBOT, theta0, poses, method, opts)
-    return per_call(run.execute, repeat, number)
+    return per_call(run.execute, repeat, number or COMPILED_CALLS)
 
 
 def batch_rows(rng: np.random.Generator, repeat: int) -> tuple[list[Row], int]:
@@ -182,7 +185,7 @@ def render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, load,
              f"({int(LENGTH_MM)} via-points, 1 mm apart, constant orientation): **regular** from a configuration "
              "at least 0.2 from every singular manifold (seeded), **wrist** through the wrist-singular pose "
              "θ' = (0, 0.3, −0.2, 0, 0, 0), where the θ'5 guard fires. Each figure is the median of "
-             f"{repeat} runs; a compiled run is the mean of 50 calls of `solve_trajectory` (validation, kernel "
+             f"{repeat} runs; a compiled run is the mean of {COMPILED_CALLS} calls of `solve_trajectory` (validation, kernel "
              "and result included). Python "
              f"{platform.python_version()}, numpy {np.__version__}, numba {numba.__version__}, pin {pin.__version__}, "
              f"py-opw-kinematics {opw.VERSION}. **Shared machine**: 2 cores shared by 7 agents, run under `nice` "
@@ -234,16 +237,20 @@ def render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, load,
     goal2k = g_reg.kernel / p_reg.kernel
     dls, svd = by[("dls", "compiled", "regular")], by[("svd", "compiled", "regular")]
     dls_w, svd_w = by[("dls", "compiled", "wrist")], by[("svd", "compiled", "wrist")]
+    wrist_k = g_wr.kernel / p_wr.kernel
     lines += ["## Issue 15's goals (figures of this run, never asserted in a test)", "",
               f"- One guarded via-point at most {GOAL_PIN_RATIO:g}× one Pinocchio `computeFrameJacobian` call: "
               f"{goal1:.1f}× within a LIN call ({g_reg.iterations / g_reg.n:.2f} iterations per via-point), "
               f"{marginal / pin_t:.1f}× for the kernel alone, {one_call / pin_t:.0f}× for a call on a single via-point "
               f"(Python validation and result building) — **{verdict(goal1 <= GOAL_PIN_RATIO)}** per via-point "
               f"of a LIN, **{verdict(one_call / pin_t <= GOAL_PIN_RATIO)}** for a lone via-point.",
-              f"- Guarded at most {GOAL_GUARD_OVER_PLAIN:g}× plain over the same LIN (compiled): {goal2:.2f}× on "
-              f"the regular LIN, {goal2k:.2f}× kernel alone — **{verdict(max(goal2, goal2k) <= GOAL_GUARD_OVER_PLAIN)}**; "
-              f"{g_wr.seconds / p_wr.seconds:.2f}× ({g_wr.kernel / p_wr.kernel:.2f}× kernel) on the wrist LIN; "
-              f"NumPy: {gn_reg.seconds / pn_reg.seconds:.2f}× (regular).",
+              f"- Guarded at most {GOAL_GUARD_OVER_PLAIN:g}× plain over the same LIN (compiled, kernel alone): "
+              f"{goal2k:.2f}× on the regular LIN, {wrist_k:.2f}× on the wrist LIN — "
+              f"**{verdict(max(goal2k, wrist_k) <= GOAL_GUARD_OVER_PLAIN)}**; whole calls {goal2:.2f}× and "
+              f"{g_wr.seconds / p_wr.seconds:.2f}× — **{verdict(max(goal2, g_wr.seconds / p_wr.seconds) <= GOAL_GUARD_OVER_PLAIN)}** "
+              f"(a call adds about {one_call * 1e6:.0f} µs of Python validation and result building, whose timing "
+              "varies by ±25 % between runs on this machine); NumPy: {gn_reg.seconds / pn_reg.seconds:.2f}× (regular), "
+              f"{by[('guarded', 'NumPy', 'wrist')].seconds / by[('plain', 'NumPy', 'wrist')].seconds:.2f}× (wrist).",
               f"- Guarded cheaper per via-point than DLS and SVD (compiled, kernel alone): DLS / guarded = "
               f"{dls.kernel / g_reg.kernel:.2f}, SVD / guarded = {svd.kernel / g_reg.kernel:.2f} on the regular "
               f"LIN; {dls_w.kernel / g_wr.kernel:.2f} and {svd_w.kernel / g_wr.kernel:.2f} on the wrist LIN (whole "

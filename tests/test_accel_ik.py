@@ -11,7 +11,7 @@ import pytest
 import ref_impl as ri
 from crosscheck import ik_scenarios
 from ref_impl import accel, ik
-from ref_impl.tolerances import ILL_CONDITIONED_COND, SV_REL, ik_solution_atol, pose_error_atol
+from ref_impl.tolerances import ILL_CONDITIONED_COND, SV_REL, ik_solution_atol, pose_error_atol, root_atol_rad
 
 ROBOT = ri.IRB1400
 #: Every increment, with and without the guards, and the adaptive DLS of the scenarios.
@@ -298,3 +298,38 @@ def test_remainder_is_ieee_remainder():
     x = np.concatenate([rng.uniform(-20, 20, 2000), [0.0, -0.0, math.pi, -math.pi, 2 * math.pi, 1e-300]])
     for y in (math.pi, 2 * math.pi):
         assert all(accel._remainder(v, y) == math.remainder(v, y) for v in x)
+
+
+@pytest.mark.parametrize("name", ["irb1400", "fanuc_m10ia", "staubli_rx160"])
+def test_compiled_guards_decide_as_apply_guards_at_and_beside_every_locus(name):
+    robot = CATALOGUE.get(name, ROBOT)
+    opts = ik.check_options(robot, {})
+    delta = opts["delta"]
+    P, _ = accel._setup(robot, ik.Method.GUARDED, tuple(sorted(opts.items())))
+    star = P[accel._P_STAR:accel._P_STAR + 2]
+    rng = np.random.default_rng(SEED + 6)
+    lim = robot.limits_array
+    S, C, out, codes = np.empty(7), np.empty(7), np.empty(6), np.empty(2, dtype=np.int64)
+    counts = np.zeros(4, dtype=int)
+    for i in range(3000):
+        theta = rng.uniform(lim[:, 0], lim[:, 1])
+        near = rng.uniform(-3 * delta, 3 * delta)
+        kind = i % 4
+        if kind == 1:
+            theta[2] = ri.singular_theta3_star(robot) + near
+        elif kind == 2:
+            roots = ri.singular_theta3_double_star(robot, theta[1])
+            if np.isfinite(roots).all():
+                theta[2] = roots[i % 2] + near
+        elif kind == 3:
+            theta[4] = near + (math.pi if i % 8 == 3 else 0.0)
+        inc, motion = rng.normal(size=6) * rng.integers(0, 2), rng.normal(size=6) * rng.integers(0, 2)
+        ref_theta, ref_fired = ik.apply_guards(robot, theta, inc, motion, delta, delta)
+        accel._trig(theta, S, C)
+        fired = accel._guards(P, star, theta, inc, motion, delta, out, codes, S, C)
+        assert [tuple(ik.Guard)[c] for c in codes[:fired]] == ref_fired, (theta, ref_fired)
+        # the corrected θ'3 = Θ'3 ± Δ carries the loci's rounding (numpy's sin and libm's may differ)
+        assert np.all(np.abs(out - ref_theta) <= root_atol_rad()), (theta, out - ref_theta)
+        for g in ref_fired:
+            counts[tuple(ik.Guard).index(g)] += 1
+    assert counts[[0, 2, 3]].min() > 0                         # Θ'3*, Θ'3** and θ'5 guards all fired
