@@ -4,7 +4,11 @@ analytic OPW IK per pose (py-opw-kinematics through `crosscheck.libraries.opw`) 
 `computeFrameJacobian` call from Python, all measured in this one run; ratios stated, and the
 speed goals of issue 15 checked against them (reported, never asserted).
 
-    nice .venv/bin/python benchmarks/bench_ik.py [--repeat 7]
+    nice .venv/bin/python benchmarks/bench_ik.py [--repeat 7] [--agreement]
+
+--agreement adds how closely the compiled solver follows the NumPy reference over every IK scenario
+of every catalogue robot and seeded random LINs (tests/test_accel_ik.py's comparison, run for its
+figures: a few minutes, the NumPy reference being the slow part).
 
 Writes its own section of benchmarks/results.md, between the markers below, and leaves the rest of
 the file (bench_jacobian.py's) as it is.  Timings are not part of reports/.
@@ -173,11 +177,67 @@ def fixed_cost(theta0: np.ndarray, poses: np.ndarray, repeat: int) -> float:
     return per_call(lambda: accel.solve_trajectory(ROBOT, theta0, poses[:1]), repeat, 200)
 
 
+def agreement() -> list[str]:
+    """Lines for results.md: tests/test_accel_ik.py's comparison over every scenario of every
+    catalogue robot and its random LINs, with the worst |Δθ'| and its ratio to `ik_solution_atol`."""
+    import sys
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
+    import test_accel_ik as t
+    from crosscheck import ik_scenarios
+    from ref_impl import tolerances
+
+    bounds: list[float] = []
+    real = t.ik_solution_atol
+    t.ik_solution_atol = lambda *a: bounds.append(real(*a)) or bounds[-1]
+    n_traj = n_vp = 0
+    worst = (0.0, math.nan, "")
+    ratio = 0.0
+    decided, differ = [], []
+    try:
+        for name, robot in t.CATALOGUE.items():
+            cases = [(s.name, s.theta_start, s.poses, {"check_limits": s.check_limits})
+                     for s in ik_scenarios.scenarios(robot)]
+            cases += [(f"random LIN {i + 1}", q, p, {}) for i, (q, p) in
+                      enumerate(t.random_lins(robot, np.random.default_rng(t.SEED + 3), 4))]
+            for case, theta0, poses, kw in cases:
+                for label in t.CONFIGS:
+                    ref, acc = t._both(robot, theta0, poses, label, **kw)
+                    bounds.clear()
+                    k_end = t.assert_same_result(robot, theta0, poses, ref, acc)
+                    n_traj += 1
+                    if k_end < len(poses):
+                        decided.append(case)
+                        if ref.status[k_end] != acc.status[k_end]:
+                            differ.append(f"{name} / {case} / {label}: via-point {k_end} {ref.status[k_end]} "
+                                          f"(NumPy), {acc.status[k_end]} (compiled)")
+                    solved = np.flatnonzero([s.solved for s in ref.status[:k_end]])
+                    n_vp += len(solved)
+                    if len(solved):
+                        d = np.linalg.norm(acc.theta[solved] - ref.theta[solved], axis=1)
+                        i = int(np.argmax(d))
+                        if d[i] > worst[0]:
+                            worst = (float(d[i]), bounds[i], f"{name} / {case} / {label}, via-point {solved[i]}")
+                        ratio = max(ratio, float(np.max(d / np.array(bounds))))
+    finally:
+        t.ik_solution_atol = real
+    lines = ["## Compiled against NumPy, via-point by via-point (--agreement)", "",
+             f"tests/test_accel_ik.py's comparison on {n_traj} trajectories ({len(t.CATALOGUE)} catalogue robots × "
+             f"their IK scenarios and 4 seeded random LINs × {len(t.CONFIGS)} methods), {n_vp} solved via-points: "
+             "the same statuses, iterations, guards fired and messages, and θ' within `ik_solution_atol` "
+             f"(‖J_s⁻¹‖₂-weighted residuals, ×2). Worst |Δθ'| = {worst[0]:.3g} rad ({worst[2]}; its bound "
+             f"{worst[1]:.3g} rad); worst |Δθ'| / bound = {ratio:.3g}.", "",
+             f"The unprotected plain solve is compared only up to the first via-point whose start has cond(J_s) > "
+             f"ILL_CONDITIONED_COND = {tolerances.ILL_CONDITIONED_COND:.3g} (from there its increments are rounding's "
+             f"choice): {len(decided)} trajectories, {len(decided) - len(differ)} of them with the same status at "
+             "that via-point. Those that differ:", ""]
+    return lines + ([f"- {d}" for d in differ] or ["- none"]) + [""]
+
+
 def verdict(ok: bool) -> str:
     return "holds" if ok else "FAILS"
 
 
-def render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, load, repeat) -> str:
+def render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, load, repeat, agree=None) -> str:
     by = {(r.method, r.impl, r.lin): r for r in rows}
     us = lambda s: f"{s * 1e6:.2f}"
     lines = [BEGIN, "", "# Benchmark: Section 5's iterative IK (benchmarks/bench_ik.py)", "",
@@ -258,7 +318,7 @@ def render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, load,
               f"{dls_w.seconds / g_wr.seconds:.2f}, {svd_w.seconds / g_wr.seconds:.2f}) — "
               f"**{verdict(dls.kernel > g_reg.kernel and svd.kernel > g_reg.kernel)}** (regular), "
               f"**{verdict(dls_w.kernel > g_wr.kernel and svd_w.kernel > g_wr.kernel)}** (wrist).",
-              "", END]
+              ""] + (agree or []) + [END]
     return "\n".join(lines) + "\n"
 
 
@@ -278,6 +338,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=7)
     parser.add_argument("--out", type=Path, default=OUT, help="the results file (default benchmarks/results.md)")
+    parser.add_argument("--agreement", action="store_true", help="add the compiled/NumPy agreement (minutes)")
     args = parser.parse_args()
     repeat = args.repeat
     load0 = os.getloadavg()[0]
@@ -289,7 +350,9 @@ def main() -> None:
     pin_t = pinocchio_call(rng, repeat)
     opw_batched, opw_single = opw_per_pose(lins["regular"][1], repeat)
     one_call = fixed_cost(*lins["regular"], repeat)
-    text = render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, (load0, os.getloadavg()[0]), repeat)
+    load1 = os.getloadavg()[0]
+    agree = agreement() if args.agreement else None
+    text = render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, (load0, load1), repeat, agree)
     print(text)
     write_section(text, args.out)
 
