@@ -433,8 +433,8 @@ def render_accuracy(result, figure: str) -> tuple[str, str]:
             f"Findings (computed from the table): the printed elbow factor loses up to {printed_elbow:.2g} relative "
             f"(cancellation), the distance form stays within {few:.2g}u on the wrist and elbow factors; near θ'5 = 0 "
             f"the LU determinant stays within {lu_wrist:.3g}u while the singular-value product reaches {sv_wrist:.3g}u; "
-            f"near Θ'3** every way is within {shoulder_ratio:.2g}× the conditioning bound, because Θ'3** itself is "
-            "a computed double.\n\n"
+            f"near Θ'3** every way stays within {shoulder_ratio:.2g}× the conditioning bound, and none can do "
+            "better than that bound there: Θ'3** itself is a computed double.\n\n"
             + accuracy.render_markdown(list(result.rows)) + f"\n![relative error against ε](figures/{figure})\n\n"
             + environment_block(accuracy.DEFAULT_SEED))
     return text, verdict
@@ -473,7 +473,7 @@ def render_singularities(result: SingularitiesReport, sticks: str, smap: str) ->
             f"[{math.degrees(robot.limits[2][0]):.0f}°, {math.degrees(robot.limits[2][1]):.0f}°] |",
             f"| Θ'3(1)**, Θ'3(2)** (shoulder, Fig. 6) | {reach['shoulder']['reachable']} | roots reachable: "
             f"{reach['shoulder']['root_reachable'].tolist()}; for θ'2 in [{math.degrees(lo):.2f}°, {math.degrees(hi):.2f}°] "
-            f"(on a {ri.singularities.REACHABILITY_GRID}-point θ'2 grid) |"]
+            "(exact: decided at the closed-form θ'2 breakpoints, no grid) |"]
     verdict = (f"wrist {'reachable' if reach['wrist']['reachable'] else 'unreachable'}, elbow "
                f"{'reachable' if reach['elbow']['reachable'] else 'unreachable'}, shoulder "
                f"{'reachable' if reach['shoulder']['reachable'] else 'unreachable'} within IRB-1400's limits")
