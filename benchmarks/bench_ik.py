@@ -4,7 +4,11 @@ analytic OPW IK per pose (py-opw-kinematics through `crosscheck.libraries.opw`) 
 `computeFrameJacobian` call from Python, all measured in this one run; ratios stated, and the
 speed goals of issue 15 checked against them (reported, never asserted).
 
-    nice .venv/bin/python benchmarks/bench_ik.py [--repeat 7]
+    nice .venv/bin/python benchmarks/bench_ik.py [--repeat 7] [--agreement]
+
+--agreement adds how closely the compiled solver follows the NumPy reference over every IK scenario
+of every catalogue robot and seeded random LINs (tests/test_accel_ik.py's comparison, run for its
+figures: a few minutes, the NumPy reference being the slow part).
 
 Writes its own section of benchmarks/results.md, between the markers below, and leaves the rest of
 the file (bench_jacobian.py's) as it is.  Timings are not part of reports/.
@@ -45,6 +49,8 @@ METHODS = {
     "guarded+svd": ("guarded+svd", {}), "dls": ("dls", {}), "dls-adaptive": ("dls", {"adaptive": True, "damping": 0.05}),
     "svd": ("svd", {}),
 }
+#: Calls per timed run of a compiled LIN (a call is ~0.1 ms: 200 of them outlast the scheduler's noise).
+COMPILED_CALLS = 200
 #: Issue 15's goals.
 GOAL_PIN_RATIO, GOAL_GUARD_OVER_PLAIN = 10.0, 1.2
 
@@ -113,7 +119,8 @@ def solve_rows(lins: dict, repeat: int) -> list[Row]:
     rows = []
     for lin, (theta0, poses) in lins.items():
         for label, (method, opts) in METHODS.items():
-            for impl, solve, number in (("compiled", accel.solve_trajectory, 50), ("NumPy", ik.solve_trajectory, 1)):
+            for impl, solve, number in (("compiled", accel.solve_trajectory, COMPILED_CALLS),
+                                        ("NumPy", ik.solve_trajectory, 1)):
                 res = solve(ROBOT, theta0, poses, method=method, **opts)
                 status = "all solved" if res.success else f"{res.status[res.failed_index]} at {res.failed_index}"
                 t = per_call(lambda: solve(ROBOT, theta0, poses, method=method, **opts), repeat, number)
@@ -122,10 +129,10 @@ def solve_rows(lins: dict, repeat: int) -> list[Row]:
     return rows
 
 
-def kernel_time(theta0, poses, method, opts, repeat: int, number: int = 50) -> float:
+def kernel_time(theta0, poses, method, opts, repeat: int, number: int = 0) -> float:
     """The compiled part of one call alone: `accel._Run.execute` on arrays already checked."""
     run = accel._Run.prepare(ROBOT, theta0, poses, method, opts)
-    return per_call(run.execute, repeat, number)
+    return per_call(run.execute, repeat, number or COMPILED_CALLS)
 
 
 def batch_rows(rng: np.random.Generator, repeat: int) -> tuple[list[Row], int]:
@@ -170,11 +177,67 @@ def fixed_cost(theta0: np.ndarray, poses: np.ndarray, repeat: int) -> float:
     return per_call(lambda: accel.solve_trajectory(ROBOT, theta0, poses[:1]), repeat, 200)
 
 
+def agreement() -> list[str]:
+    """Lines for results.md: tests/test_accel_ik.py's comparison over every scenario of every
+    catalogue robot and its random LINs, with the worst |Δθ'| and its ratio to `ik_solution_atol`."""
+    import sys
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
+    import test_accel_ik as t
+    from crosscheck import ik_scenarios
+    from ref_impl import tolerances
+
+    bounds: list[float] = []
+    real = t.ik_solution_atol
+    t.ik_solution_atol = lambda *a: bounds.append(real(*a)) or bounds[-1]
+    n_traj = n_vp = 0
+    worst = (0.0, math.nan, "")
+    ratio = 0.0
+    decided, differ = [], []
+    try:
+        for name, robot in t.CATALOGUE.items():
+            cases = [(s.name, s.theta_start, s.poses, {"check_limits": s.check_limits})
+                     for s in ik_scenarios.scenarios(robot)]
+            cases += [(f"random LIN {i + 1}", q, p, {}) for i, (q, p) in
+                      enumerate(t.random_lins(robot, np.random.default_rng(t.SEED + 3), 4))]
+            for case, theta0, poses, kw in cases:
+                for label in t.CONFIGS:
+                    ref, acc = t._both(robot, theta0, poses, label, **kw)
+                    bounds.clear()
+                    k_end = t.assert_same_result(robot, theta0, poses, ref, acc)
+                    n_traj += 1
+                    if k_end < len(poses):
+                        decided.append(case)
+                        if ref.status[k_end] != acc.status[k_end]:
+                            differ.append(f"{name} / {case} / {label}: via-point {k_end} {ref.status[k_end]} "
+                                          f"(NumPy), {acc.status[k_end]} (compiled)")
+                    solved = np.flatnonzero([s.solved for s in ref.status[:k_end]])
+                    n_vp += len(solved)
+                    if len(solved):
+                        d = np.linalg.norm(acc.theta[solved] - ref.theta[solved], axis=1)
+                        i = int(np.argmax(d))
+                        if d[i] > worst[0]:
+                            worst = (float(d[i]), bounds[i], f"{name} / {case} / {label}, via-point {solved[i]}")
+                        ratio = max(ratio, float(np.max(d / np.array(bounds))))
+    finally:
+        t.ik_solution_atol = real
+    lines = ["## Compiled against NumPy, via-point by via-point (--agreement)", "",
+             f"tests/test_accel_ik.py's comparison on {n_traj} trajectories ({len(t.CATALOGUE)} catalogue robots × "
+             f"their IK scenarios and 4 seeded random LINs × {len(t.CONFIGS)} methods), {n_vp} solved via-points: "
+             "the same statuses, iterations, guards fired and messages, and θ' within `ik_solution_atol` "
+             f"(‖J_s⁻¹‖₂-weighted residuals, ×2). Worst |Δθ'| = {worst[0]:.3g} rad ({worst[2]}; its bound "
+             f"{worst[1]:.3g} rad); worst |Δθ'| / bound = {ratio:.3g}.", "",
+             f"The unprotected plain solve is compared only up to the first via-point whose start has cond(J_s) > "
+             f"ILL_CONDITIONED_COND = {tolerances.ILL_CONDITIONED_COND:.3g} (from there its increments are rounding's "
+             f"choice): {len(decided)} trajectories, {len(decided) - len(differ)} of them with the same status at "
+             "that via-point. Those that differ:", ""]
+    return lines + ([f"- {d}" for d in differ] or ["- none"]) + [""]
+
+
 def verdict(ok: bool) -> str:
     return "holds" if ok else "FAILS"
 
 
-def render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, load, repeat) -> str:
+def render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, load, repeat, agree=None) -> str:
     by = {(r.method, r.impl, r.lin): r for r in rows}
     us = lambda s: f"{s * 1e6:.2f}"
     lines = [BEGIN, "", "# Benchmark: Section 5's iterative IK (benchmarks/bench_ik.py)", "",
@@ -182,7 +245,7 @@ def render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, load,
              f"({int(LENGTH_MM)} via-points, 1 mm apart, constant orientation): **regular** from a configuration "
              "at least 0.2 from every singular manifold (seeded), **wrist** through the wrist-singular pose "
              "θ' = (0, 0.3, −0.2, 0, 0, 0), where the θ'5 guard fires. Each figure is the median of "
-             f"{repeat} runs; a compiled run is the mean of 50 calls of `solve_trajectory` (validation, kernel "
+             f"{repeat} runs; a compiled run is the mean of {COMPILED_CALLS} calls of `solve_trajectory` (validation, kernel "
              "and result included). Python "
              f"{platform.python_version()}, numpy {np.__version__}, numba {numba.__version__}, pin {pin.__version__}, "
              f"py-opw-kinematics {opw.VERSION}. **Shared machine**: 2 cores shared by 7 agents, run under `nice` "
@@ -234,16 +297,20 @@ def render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, load,
     goal2k = g_reg.kernel / p_reg.kernel
     dls, svd = by[("dls", "compiled", "regular")], by[("svd", "compiled", "regular")]
     dls_w, svd_w = by[("dls", "compiled", "wrist")], by[("svd", "compiled", "wrist")]
+    wrist_k = g_wr.kernel / p_wr.kernel
     lines += ["## Issue 15's goals (figures of this run, never asserted in a test)", "",
               f"- One guarded via-point at most {GOAL_PIN_RATIO:g}× one Pinocchio `computeFrameJacobian` call: "
               f"{goal1:.1f}× within a LIN call ({g_reg.iterations / g_reg.n:.2f} iterations per via-point), "
               f"{marginal / pin_t:.1f}× for the kernel alone, {one_call / pin_t:.0f}× for a call on a single via-point "
               f"(Python validation and result building) — **{verdict(goal1 <= GOAL_PIN_RATIO)}** per via-point "
               f"of a LIN, **{verdict(one_call / pin_t <= GOAL_PIN_RATIO)}** for a lone via-point.",
-              f"- Guarded at most {GOAL_GUARD_OVER_PLAIN:g}× plain over the same LIN (compiled): {goal2:.2f}× on "
-              f"the regular LIN, {goal2k:.2f}× kernel alone — **{verdict(max(goal2, goal2k) <= GOAL_GUARD_OVER_PLAIN)}**; "
-              f"{g_wr.seconds / p_wr.seconds:.2f}× ({g_wr.kernel / p_wr.kernel:.2f}× kernel) on the wrist LIN; "
-              f"NumPy: {gn_reg.seconds / pn_reg.seconds:.2f}× (regular).",
+              f"- Guarded at most {GOAL_GUARD_OVER_PLAIN:g}× plain over the same LIN (compiled, kernel alone): "
+              f"{goal2k:.2f}× on the regular LIN, {wrist_k:.2f}× on the wrist LIN — "
+              f"**{verdict(max(goal2k, wrist_k) <= GOAL_GUARD_OVER_PLAIN)}**; whole calls {goal2:.2f}× and "
+              f"{g_wr.seconds / p_wr.seconds:.2f}× — **{verdict(max(goal2, g_wr.seconds / p_wr.seconds) <= GOAL_GUARD_OVER_PLAIN)}** "
+              f"(a call adds about {one_call * 1e6:.0f} µs of Python validation and result building, whose timing "
+              "varies by ±25 % between runs on this machine); NumPy: {gn_reg.seconds / pn_reg.seconds:.2f}× (regular), "
+              f"{by[('guarded', 'NumPy', 'wrist')].seconds / by[('plain', 'NumPy', 'wrist')].seconds:.2f}× (wrist).",
               f"- Guarded cheaper per via-point than DLS and SVD (compiled, kernel alone): DLS / guarded = "
               f"{dls.kernel / g_reg.kernel:.2f}, SVD / guarded = {svd.kernel / g_reg.kernel:.2f} on the regular "
               f"LIN; {dls_w.kernel / g_wr.kernel:.2f} and {svd_w.kernel / g_wr.kernel:.2f} on the wrist LIN (whole "
@@ -251,7 +318,7 @@ def render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, load,
               f"{dls_w.seconds / g_wr.seconds:.2f}, {svd_w.seconds / g_wr.seconds:.2f}) — "
               f"**{verdict(dls.kernel > g_reg.kernel and svd.kernel > g_reg.kernel)}** (regular), "
               f"**{verdict(dls_w.kernel > g_wr.kernel and svd_w.kernel > g_wr.kernel)}** (wrist).",
-              "", END]
+              ""] + (agree or []) + [END]
     return "\n".join(lines) + "\n"
 
 
@@ -271,6 +338,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=7)
     parser.add_argument("--out", type=Path, default=OUT, help="the results file (default benchmarks/results.md)")
+    parser.add_argument("--agreement", action="store_true", help="add the compiled/NumPy agreement (minutes)")
     args = parser.parse_args()
     repeat = args.repeat
     load0 = os.getloadavg()[0]
@@ -282,7 +350,9 @@ def main() -> None:
     pin_t = pinocchio_call(rng, repeat)
     opw_batched, opw_single = opw_per_pose(lins["regular"][1], repeat)
     one_call = fixed_cost(*lins["regular"], repeat)
-    text = render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, (load0, os.getloadavg()[0]), repeat)
+    load1 = os.getloadavg()[0]
+    agree = agreement() if args.agreement else None
+    text = render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, (load0, load1), repeat, agree)
     print(text)
     write_section(text, args.out)
 
