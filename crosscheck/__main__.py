@@ -190,10 +190,8 @@ def main(argv: list[str] | None = None) -> int:
                 args.n = _n_default()
             except argparse.ArgumentTypeError as exc:
                 parser.error(f"CROSSCHECK_N {exc}")
-        wanted = args.libraries or libraries.available()
+        wanted = args.libraries or libraries.available() or libraries.names()    # none installed: name them all
         _require(parser, args.command, tuple(libraries.REQUIRES[n] for n in wanted))
-        if not wanted:
-            parser.error("no library is installed: pip install 'szkodny-dk-verify[crosscheck]'")
     else:
         _require(parser, args.command)
     return {"report": _cmd_report, "crosscheck": _cmd_crosscheck, "prove": _cmd_prove, "ik": _cmd_ik,
