@@ -11,6 +11,10 @@ in three ways:
 * loosened: the same perturbed quantity passes once the bound is LOOSER = 10 times wider (via
   monkeypatch), so the perturbed test is the one that catches a loosened bound.
 
+The perturbation is K times the bound *as its docstring derives it*, transcribed here independently
+(`d_*`), never K times the constant under test: loosening a constant in its module therefore fails
+the perturbed test, and `test_no_bound_is_looser_than_its_derivation` says by how much.
+
 The det-ratio threshold of `Record.det_ok` (ratio ≤ 1) is a literal: the det_rounding_bound and
 sv_product_atol cases drive a ratio of ≈ K through it, so a threshold raised past K fails them.
 A case returns (verdict, worst/tol).  The sample sets are small and seeded: the file runs in seconds.
@@ -41,6 +45,7 @@ from ref_impl.tolerances import (FD_STEP, FK_ROT_ATOL, RANK_RTOL, det_rounding_b
 
 ROBOT = ri.IRB1400
 SEED = 20261213
+EPS = float(np.finfo(np.float64).eps)   # the derivations below start from numpy's machine epsilon
 K = 3.0          # a perturbation of three tolerances must fail
 LOOSER = 10.0    # ... and pass once the tolerance is ten times wider
 
@@ -92,12 +97,140 @@ def _added(fn: Callable, index: tuple, amount: float) -> Callable:
     return g
 
 
+# --- each bound as its docstring derives it, transcribed independently ---------------------------------
+# The perturbations are K times these derived values, never K times the constant under test: a constant
+# loosened in its module then lets the perturbed quantity through (the twin test fails), and
+# `test_no_bound_is_looser_than_its_derivation` fails too.
+
+def d_chain_rel() -> float:
+    """Six chained 4x4 products, ≤ 4 rounded terms each (2·EPS), ≈ 12·EPS; ×4 margin."""
+    return 6 * 2 * EPS * 4
+
+
+def d_fk_mm(robot: ri.Robot) -> float:
+    return d_chain_rel() * robot.reach_mm
+
+
+def d_jac(robot: ri.Robot) -> np.ndarray:
+    return np.array([[d_chain_rel() * robot.reach_mm]] * 3 + [[d_chain_rel()]] * 3)
+
+
+def d_fd(robot: ri.Robot) -> np.ndarray:
+    """Truncation h²/6·|f‴| + rounding δf/h + the rotation's CHAIN_REL·|f′|, at h = EPS^(1/3)."""
+    h = EPS ** (1 / 3)
+    lin = h * h / 6 * robot.reach_mm + d_fk_mm(robot) / h + d_chain_rel() * robot.reach_mm
+    ang = h * h / 6 + d_chain_rel() / h + d_chain_rel()
+    return np.array([[lin]] * 3 + [[ang]] * 3)
+
+
+def d_factor_mm(robot: ri.Robot) -> float:
+    """A sum of ≤ 4 products length·sine, each within 2·u: 4·u·Σ|lengths|, ×2 margin."""
+    return 2 * 4 * EPS * (abs(robot.l1) + abs(robot.l2) + abs(robot.l3) + abs(robot.lambda4))
+
+
+def d_root_rad(scale: float = math.pi) -> float:
+    """A few atan2/acos/sqrt and sums, each within 2·u relative, of an angle ≤ scale."""
+    return 4 * EPS * scale
+
+
+def d_rank_rtol() -> float:
+    """‖δJ‖₂ ≤ ‖δJ‖_F ≤ 6·CHAIN_REL·σ_max for the dimensionless 6x6 Jacobian."""
+    return 6 * d_chain_rel()
+
+
+def d_det41(robot: ri.Robot, q: np.ndarray) -> np.ndarray:
+    """First-order rounding of −l₂·S₅·f₂·f₃: S₅ within EPS, f₂ and f₃ within d_factor_mm, two products."""
+    f = np.abs(ri.singular_factors(robot, q))
+    d = d_factor_mm(robot)
+    f1, f2, f3 = f[..., 0], f[..., 1], f[..., 2]
+    return abs(robot.l2) * (EPS * f1 * f2 * f3 + (f1 * f3 + f1 * f2) * d + d * d * f1 + 2 * EPS * f1 * f2 * f3)
+
+
+def d_det_lu(J: np.ndarray, entry: np.ndarray) -> np.ndarray:
+    """Σᵢⱼ |∂det/∂Jᵢⱼ| (entryᵢ + LU's n·u·2ⁿ⁻¹·‖J_{:,j}‖), with ∂det/∂J = det·J⁻ᵀ (J regular here)."""
+    adjT = np.linalg.det(J)[..., None, None] * np.swapaxes(np.linalg.inv(J), -1, -2)
+    lu = 6 * (EPS / 2) * 2 ** 5
+    return np.sum(np.abs(adjT) * (entry + lu * np.linalg.norm(J, axis=-2)[..., None, :]), axis=(-2, -1))
+
+
+def d_sv_product(sv: np.ndarray, entry: np.ndarray) -> np.ndarray:
+    """Weyl: each σ moves ≤ ‖entry‖_F + 6·CHAIN_REL·σ_max; the product by that · Σᵢ ∏_{j≠i} σⱼ."""
+    shift = np.sqrt(6 * np.sum(entry ** 2)) + 6 * d_chain_rel() * sv[..., 0]
+    others = sum(np.prod(np.delete(sv, i, axis=-1), axis=-1) for i in range(6))
+    return shift * others
+
+
+def d_slope_band() -> float:
+    """|det| within δ = 1 % of c·ε^order over 8 decades moves the fitted slope ≤ 2δ/(ln 10·8); ×10 margin."""
+    return 10 * 2 * 0.01 / (math.log(10) * 8)
+
+
+def d_resolved() -> float:
+    """A det is read where its rounding bound is ≤ 1 % of it."""
+    return 1 / 0.01
+
+
+def d_float32_fk_mm(rpy: np.ndarray, xyz_m: np.ndarray, reach_mm: float) -> float:
+    """The float64 chain, plus every point moved by Σδxyz + Σδrpy·reach (δ: each origin's float32 rounding)."""
+    drpy = np.abs(rpy - rpy.astype(np.float32)).sum()
+    dxyz = np.abs(xyz_m - xyz_m.astype(np.float32)).sum() * 1000.0
+    return d_chain_rel() * reach_mm + dxyz + drpy * reach_mm
+
+
+def d_float32_jac(rpy: np.ndarray, xyz_m: np.ndarray, reach_mm: float) -> np.ndarray:
+    """The float64 entries' bound, plus |δr| + |δω|·reach (linear rows) and |δω| (angular rows)."""
+    drpy = np.abs(rpy - rpy.astype(np.float32)).sum()
+    move = d_float32_fk_mm(rpy, xyz_m, reach_mm) - d_chain_rel() * reach_mm
+    return d_jac_reach(reach_mm) + np.array([[move + drpy * reach_mm]] * 3 + [[drpy]] * 3)
+
+
+def d_jac_reach(reach_mm: float) -> np.ndarray:
+    return np.array([[d_chain_rel() * reach_mm]] * 3 + [[d_chain_rel()]] * 3)
+
+
+def d_half_unit(text: str) -> float:
+    """Half a unit in the last printed digit of a decimal such as '-5.7653e3', '1.5340e-5', '80.5376778'."""
+    mantissa, _, exponent = text.lower().partition("e")
+    decimals = len(mantissa.split(".")[1]) if "." in mantissa else 0
+    return 0.5 * 10.0 ** (int(exponent or 0) - decimals)
+
+
+def test_no_bound_is_looser_than_its_derivation():
+    """Each named bound is at most what its derivation gives (4 u of slack for the order of operations)."""
+    r, rng = ROBOT, np.random.default_rng(SEED)
+    q = rng.uniform(-1, 1, size=(20, 6))
+    J = ri.jacobian(r, q)
+    sv = np.linalg.svd(J, compute_uv=False)
+    chain = parse_serial_chain(urdf_from_robot(r), END_FRAME)
+    slack = 1 + 4 * EPS
+    pairs = {
+        "fk_atol_mm": (fk_atol_mm(r), d_fk_mm(r)), "FK_ROT_ATOL": (FK_ROT_ATOL, d_chain_rel()),
+        "jacobian_atol": (jacobian_atol(r), d_jac(r)), "float64_bounds": (float64_bounds(r.reach_mm).jac_atol, d_jac(r)),
+        "fd_atol": (fd_atol(r), d_fd(r)), "factor_atol_mm": (factor_atol_mm(r), d_factor_mm(r)),
+        "root_atol_rad": (root_atol_rad(), d_root_rad()), "RANK_RTOL": (RANK_RTOL, d_rank_rtol()),
+        "jacobian_det_atol": (jacobian_det_atol(r, ri.singular_factors(r, q)), d_det41(r, q)),
+        "det_rounding_bound": (det_rounding_bound(J, jacobian_atol(r)), d_det_lu(J, d_jac(r))),
+        "sv_product_atol": (sv_product_atol(sv, jacobian_atol(r)), d_sv_product(sv, d_jac(r))),
+        "SLOPE_BAND": (compare.SLOPE_BAND, d_slope_band()),
+        "float32_origin_bounds": (float32_origin_bounds(chain.rpy, chain.xyz, r.reach_mm).fk_atol_mm,
+                                  d_float32_fk_mm(chain.rpy, chain.xyz, r.reach_mm)),
+        "float32_origin_bounds-jac": (float32_origin_bounds(chain.rpy, chain.xyz, r.reach_mm).jac_atol,
+                                      d_float32_jac(chain.rpy, chain.xyz, r.reach_mm)),
+        **{f"half_unit {k}": (SECTION4[k].half_unit, d_half_unit(SECTION4[k].text)) for k in SECTION4},
+    }
+    looser = {k: float(np.max(np.asarray(a) / np.asarray(b))) for k, (a, b) in pairs.items()
+              if not np.all(np.asarray(a) <= np.asarray(b) * slack)}
+    assert not looser, f"bounds looser than derived (bound/derived): {looser}"
+    # RESOLVED the other way round: the higher, the fewer library dets the near-singular checks read
+    assert d_resolved() / slack <= compare.RESOLVED <= d_resolved() * slack
+
+
 # --- the library's FK and ⁶J₆ entries: float64_bounds = ref_impl's fk_atol_mm, FK_ROT_ATOL, jacobian_atol ---
 
 def case_fk_translation(c: Ctx, loosen: float, perturb: bool):
     p = c.pin
     assert p.fk_atol_mm == fk_atol_mm(ROBOT) == float64_bounds(ROBOT.reach_mm).fk_atol_mm
-    fk = _added(p.fk, (0, 0, 3), K * p.fk_atol_mm) if perturb else None
+    fk = _added(p.fk, (0, 0, 3), K * d_fk_mm(ROBOT)) if perturb else None
     rec = c.compare(_scaled(p, loosen, fk=fk), "random")
     return rec.fk_ok, rec.fk_pos_max_mm / (loosen * p.fk_atol_mm)
 
@@ -105,7 +238,7 @@ def case_fk_translation(c: Ctx, loosen: float, perturb: bool):
 def case_fk_rotation(c: Ctx, loosen: float, perturb: bool):
     p = c.pin
     assert p.fk_rot_atol == FK_ROT_ATOL
-    fk = _added(p.fk, (0, 1, 2), K * p.fk_rot_atol) if perturb else None
+    fk = _added(p.fk, (0, 1, 2), K * d_chain_rel()) if perturb else None
     rec = c.compare(_scaled(p, loosen, fk=fk), "random")
     return rec.fk_ok, rec.fk_rot_max / (loosen * p.fk_rot_atol)
 
@@ -114,7 +247,7 @@ def _case_jacobian_entry(row: int):
     def case(c: Ctx, loosen: float, perturb: bool):
         p = c.pin
         assert np.array_equal(p.jac_atol, jacobian_atol(ROBOT))
-        jac = _added(p.jacobian, (0, row, 4), K * p.jac_atol[row, 0]) if perturb else None
+        jac = _added(p.jacobian, (0, row, 4), K * d_jac(ROBOT)[row, 0]) if perturb else None
         rec = c.compare(_scaled(p, loosen, jacobian=jac), "random")
         worst = rec.lin_max_mm / rec.lin_atol_mm if row < 3 else rec.ang_max / rec.ang_atol
         return rec.jac_ok, worst
@@ -139,11 +272,21 @@ def _float32_origin_provider(robot: ri.Robot) -> Provider:
 
 def case_float32_origin_bounds(c: Ctx, loosen: float, perturb: bool):
     p = _float32_origin_provider(ROBOT)
-    fk = _added(p.fk, (0, 0, 3), K * p.fk_atol_mm) if perturb else None
+    chain = parse_serial_chain(urdf_from_robot(ROBOT), END_FRAME)
+    fk = _added(p.fk, (0, 0, 3), K * d_float32_fk_mm(chain.rpy, chain.xyz, ROBOT.reach_mm)) if perturb else None
     rec = c.compare(_scaled(p, loosen, fk=fk), "random")
     if not perturb:     # the rounding is real: beyond the float64 bound, within the float32 one
         assert fk_atol_mm(ROBOT) < rec.fk_pos_max_mm, rec.fk_pos_max_mm
     return rec.fk_ok, rec.fk_pos_max_mm / (loosen * p.fk_atol_mm)
+
+
+def case_float32_origin_bounds_jacobian(c: Ctx, loosen: float, perturb: bool):
+    p = _float32_origin_provider(ROBOT)
+    chain = parse_serial_chain(urdf_from_robot(ROBOT), END_FRAME)
+    amount = K * d_float32_jac(chain.rpy, chain.xyz, ROBOT.reach_mm)[0, 0]
+    jac = _added(p.jacobian, (0, 2, 1), amount) if perturb else None
+    rec = c.compare(_scaled(p, loosen, jacobian=jac), "random")
+    return rec.jac_ok, rec.lin_max_mm / rec.lin_atol_mm
 
 
 # --- the determinant three ways: det_rounding_bound (LU), sv_product_atol (∏σ), the ratio ≤ 1 threshold ---
@@ -154,7 +297,7 @@ def case_det_rounding_bound(c: Ctx, loosen: float, perturb: bool):
     p, s = c.pin, c.sets["random"]
     if perturb:
         J0 = p.jacobian(s.q[:1])
-        bound = det_rounding_bound(J0, p.jac_atol) + jacobian_det_atol(ROBOT, ri.singular_factors(ROBOT, s.q[:1]))
+        bound = d_det_lu(J0, d_jac(ROBOT)) + d_det41(ROBOT, s.q[:1])
         delta = K * float(bound[0]) / abs(float(np.linalg.det(J0)[0]))
 
         def jac(q, f=p.jacobian):
@@ -190,7 +333,7 @@ def case_sv_product_atol(c: Ctx, loosen: float, perturb: bool):
     if perturb:
         J0 = p.jacobian(s.q[:1])
         sv0 = np.linalg.svd(J0, compute_uv=False)
-        bound = sv_product_atol(sv0, p.jac_atol) + jacobian_det_atol(ROBOT, ri.singular_factors(ROBOT, s.q[:1]))
+        bound = d_sv_product(sv0, d_jac(ROBOT)) + d_det41(ROBOT, s.q[:1])
         c.monkeypatch.setattr(compare, "np", _NumpySVDScaled(K * float(bound[0]) / float(np.prod(sv0))))
     if loosen != 1:
         c.monkeypatch.setattr(compare, "sv_product_atol", lambda sv, a: loosen * sv_product_atol(sv, a))
@@ -209,7 +352,7 @@ def case_slope_band_library(c: Ctx, loosen: float, perturb: bool):
     """The library's det made ∝ ε^(order + K·SLOPE_BAND): column 0 of J scaled by |ε|^(K·band)."""
     p, s = c.pin, c.sets["wrist"]
     if perturb:
-        k = K * compare.SLOPE_BAND
+        k = K * d_slope_band()
 
         def jac(q, f=p.jacobian):
             J = np.array(f(q), copy=True)
@@ -229,7 +372,7 @@ def case_slope_band_41(c: Ctx, loosen: float, perturb: bool):
     s = c.sets["wrist"]
     if perturb:
         real = ri.jacobian_det
-        k = K * compare.SLOPE_BAND
+        k = K * d_slope_band()
 
         def det(robot, q):
             out = real(robot, q)
@@ -250,7 +393,7 @@ def case_resolved(c: Ctx, loosen: float, perturb: bool):
     p, s = c.pin, c.sets["wrist"]
     J = p.jacobian(s.q)
     lu_atol = det_rounding_bound(J, p.jac_atol) + jacobian_det_atol(ROBOT, ri.singular_factors(ROBOT, s.q))
-    resolution = np.abs(np.linalg.det(J)) / lu_atol / compare.RESOLVED        # ≥ 1: read by the check
+    resolution = np.abs(np.linalg.det(J)) / lu_atol / d_resolved()            # ≥ 1: read by the check
     partner = {(b, e): i for i, (b, e) in enumerate(zip(s.base, s.eps))}
     flip = np.array([e > 0 and 1 <= min(resolution[i], resolution[partner[(b, -e)]]) < LOOSER
                      for i, (b, e) in enumerate(zip(s.base, s.eps))])
@@ -290,7 +433,7 @@ def case_fd_atol(c: Ctx, loosen: float, perturb: bool):
     q = c.sets["random"].q
     J = ri.jacobian(ROBOT, q)
     if perturb:
-        J[0, 1, 2] += K * fd_atol(ROBOT)[1, 0]
+        J[0, 1, 2] += K * d_fd(ROBOT)[1, 0]
     ratio = np.abs(_fd_jacobian(q) - J) / (loosen * fd_atol(ROBOT))
     return bool(np.all(ratio <= 1)), float(ratio.max())
 
@@ -310,11 +453,10 @@ def _case_root_zero(loosened: str):
     def case(c: Ctx, loosen: float, perturb: bool):
         fa, ra = factor_atol_mm(ROBOT), root_atol_rad()
         R = math.hypot(ROBOT.lambda4, ROBOT.l3)
-        bound = fa + ra * R
         q = _shoulder_roots()
         if perturb:
             slope = -ROBOT.l3 * np.cos(q[:, 1] + q[:, 2]) - ROBOT.lambda4 * np.sin(q[:, 1] + q[:, 2])  # ∂f/∂θ'3
-            q[:, 2] += K * bound / slope
+            q[:, 2] += K * (d_factor_mm(ROBOT) + d_root_rad() * R) / slope
         fa, ra = (fa * loosen, ra) if loosened == "factor_atol_mm" else (fa, ra * loosen)
         ratio = np.abs(ri.singular_factors(ROBOT, q)[:, SHOULDER]) / (fa + ra * R)
         return bool(np.all(ratio <= 1)), float(ratio.max())
@@ -325,10 +467,12 @@ def case_section4_zero_det(c: Ctx, loosen: float, perturb: bool):
     """The claim "det = 0 at Θ'3(1)**": |(4.1)| ≤ |l2 f1 f2|·(factor_atol_mm + root_atol_rad·R)."""
     q6 = section4.fig6_configuration(ROBOT, 0)
     f = ri.singular_factors(ROBOT, q6)
-    bound = abs(ROBOT.l2 * f[0] * f[1]) * (factor_atol_mm(ROBOT) + root_atol_rad() * math.hypot(ROBOT.l3, ROBOT.lambda4))
+    R = math.hypot(ROBOT.l3, ROBOT.lambda4)
+    bound = abs(ROBOT.l2 * f[0] * f[1]) * (factor_atol_mm(ROBOT) + root_atol_rad() * R)
+    derived = abs(ROBOT.l2 * f[0] * f[1]) * (d_factor_mm(ROBOT) + d_root_rad() * R)
     if perturb:
         real = ri.jacobian_det
-        c.monkeypatch.setattr(section4.ri, "jacobian_det", lambda robot, q: real(robot, q) + K * bound)
+        c.monkeypatch.setattr(section4.ri, "jacobian_det", lambda robot, q: real(robot, q) + K * derived)
     if loosen != 1:
         c.monkeypatch.setattr(section4, "factor_atol_mm", lambda robot: loosen * factor_atol_mm(robot))
         c.monkeypatch.setattr(section4, "root_atol_rad", lambda *a: loosen * root_atol_rad(*a))
@@ -350,7 +494,7 @@ def case_jacobian_det_atol(c: Ctx, loosen: float, perturb: bool):
             return float(-r.l2 * s5 * (r.lambda4 * c3 - r.l3 * s3) * (-r.l2 * s2 - r.l3 * s23 + r.lambda4 * c23 + r.l1))
         ref = np.array([exact(t) for t in q])
     if perturb:
-        det[0] += K * bound[0]
+        det[0] += K * d_det41(ROBOT, q[:1])[0]
     ratio = np.abs(det - ref) / (loosen * bound)
     return bool(np.all(ratio <= 1)), float(ratio.max())
 
@@ -372,20 +516,20 @@ def _wrist_q_at_sigma_ratio(target: float) -> np.ndarray:
 
 def case_rank_rtol_singular(c: Ctx, loosen: float, perturb: bool):
     """"Rank 5 on the wrist locus": at θ'5 = 0 today; perturbed, σ_min/σ_max = K·RANK_RTOL must be rank 6."""
-    q = np.array([0.3, 0.2, -0.4, 0.5, 0.0, 0.7]) if not perturb else _wrist_q_at_sigma_ratio(K * RANK_RTOL)
+    q = np.array([0.3, 0.2, -0.4, 0.5, 0.0, 0.7]) if not perturb else _wrist_q_at_sigma_ratio(K * d_rank_rtol())
     sv = np.linalg.svd(ri.dimensionless_jacobian(ROBOT, ri.jacobian(ROBOT, q)), compute_uv=False)
-    rank = int(ri.jacobian_rank(ROBOT, q, rtol=loosen * RANK_RTOL))
+    rank = int(ri.jacobian_rank(ROBOT, q) if loosen == 1 else ri.jacobian_rank(ROBOT, q, rtol=loosen * RANK_RTOL))
     return rank == 5, float(sv[-1] / sv[0]) / (loosen * RANK_RTOL)
 
 
 def case_rank_rtol_regular(c: Ctx, loosen: float, perturb: bool):
     """"Rank 6 beside the locus": at θ'5 = Δθ'5min today; perturbed, σ_min/σ_max = RANK_RTOL/K must be rank 5."""
     if perturb:
-        q = _wrist_q_at_sigma_ratio(RANK_RTOL / K)
+        q = _wrist_q_at_sigma_ratio(d_rank_rtol() / K)
     else:
         q = np.array([0.3, 0.2, -0.4, 0.5, ri.minimal_increment(), 0.7])
     sv = np.linalg.svd(ri.dimensionless_jacobian(ROBOT, ri.jacobian(ROBOT, q)), compute_uv=False)
-    rank = int(ri.jacobian_rank(ROBOT, q, rtol=RANK_RTOL / loosen))
+    rank = int(ri.jacobian_rank(ROBOT, q) if loosen == 1 else ri.jacobian_rank(ROBOT, q, rtol=RANK_RTOL / loosen))
     return rank == 6, (RANK_RTOL / loosen) / float(sv[-1] / sv[0])
 
 
@@ -395,6 +539,7 @@ CASES = {
     "jacobian_atol-linear": _case_jacobian_entry(1),
     "jacobian_atol-angular": _case_jacobian_entry(4),
     "float32_origin_bounds": case_float32_origin_bounds,
+    "float32_origin_bounds-jacobian": case_float32_origin_bounds_jacobian,
     "det_rounding_bound": case_det_rounding_bound,
     "sv_product_atol": case_sv_product_atol,
     "SLOPE_BAND-library": case_slope_band_library,
@@ -446,7 +591,7 @@ def test_section4_agreement_twin(key, claims, monkeypatch):
     claim = next(c for c in claims if c.key == key)
     today = abs(claim.value - p.value) / p.half_unit
     assert claim.ok and today <= 1, f"{key}: worst/tol = {today:.3g}"
-    away = claim.value + K * p.half_unit * (1.0 if claim.value >= p.value else -1.0)
+    away = claim.value + K * d_half_unit(p.text) * (1.0 if claim.value >= p.value else -1.0)
     off = section4._at_printed_precision(key, away)
     assert not off.ok, f"{key}: {K:g} half-units off passed (worst/tol = {abs(away - p.value) / p.half_unit:.3g})"
     half = Printed.half_unit
@@ -459,7 +604,7 @@ def test_section4_bound_twin(claims, monkeypatch):
     p = SECTION4["gripper_bound_theta5"]
     claim = next(c for c in claims if c.key == "gripper_bound_theta5")
     assert claim.ok, f"worst/tol = {(claim.value - p.value) / p.half_unit:.3g}"
-    over = p.value + K * p.half_unit
+    over = p.value + K * d_half_unit(p.text)
     assert not section4._as_bound("gripper_bound_theta5", over, "").ok
     half = Printed.half_unit
     monkeypatch.setattr(Printed, "half_unit", property(lambda self: LOOSER * half.fget(self)))
@@ -470,6 +615,6 @@ def test_section4_claims_see_a_determinant_off_by_three_half_units(monkeypatch):
     """Through the public path: (4.1) moved by K half-units of −5.7653·10³ makes that claim fail."""
     p = SECTION4["det_theta5_plus"]
     real = ri.jacobian_det
-    monkeypatch.setattr(section4.ri, "jacobian_det", lambda robot, q: real(robot, q) + K * p.half_unit)
+    monkeypatch.setattr(section4.ri, "jacobian_det", lambda robot, q: real(robot, q) + K * d_half_unit(p.text))
     failed = {c.key for c in section4.section4_claims(ROBOT) if not c.ok}
     assert {"det_theta5_plus", "det_theta5_minus"} <= failed
