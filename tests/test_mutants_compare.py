@@ -235,3 +235,40 @@ def test_sign_ok_needs_the_product_not_the_ratio():
 def test_crosscheck_result_joins_the_failed_checks_of_a_record():
     bad = _record(sample_set="wrist", lin_max_mm=2.0, det_sv_ratio_max=2.0)
     assert compare.CrosscheckResult("r", 1, 1, [bad]).failures() == ["r/lib/p/wrist: jacobian, det"]
+
+
+def test_fk_verdict_holds_at_exactly_its_bounds_and_keeps_the_float32_flag(pin_sets):
+    robot, p, sets = pin_sets
+    s = sets["random"]
+    first = compare.compare(robot, p, s)
+    exact = dataclasses.replace(p.bounds, fk_atol_mm=first.fk_pos_max_mm, fk_rot_atol=first.fk_rot_max,
+                                float32_origins=True)
+    rec = compare.compare(robot, dataclasses.replace(p, bounds=exact), s)
+    assert rec.fk_ok and rec.float32_origins is True
+
+
+def test_angular_entry_errors_do_not_count_as_linear_ones(pin_sets):
+    robot, p, sets = pin_sets
+    s = sets["random"]
+
+    def jac(q, f=p.jacobian):
+        J = np.array(f(q), copy=True)
+        J[:, 3:, :] += 0.5                                          # every angular entry off by 0.5
+        return J
+    rec = compare.compare(robot, dataclasses.replace(p, jacobian=jac), s)
+    assert rec.ang_max >= 0.5 and rec.lin_max_mm < 0.5 and not rec.jac_ok
+    assert rec.failures()[:1] == ["jacobian"]
+
+
+def test_the_must_be_full_rank_count_on_a_dense_grid(pin_sets):
+    """Dense ε next to the wrist locus, where the lower bound on σ_min crosses the rank threshold."""
+    robot, p, _ = pin_sets
+    s = smp.near_singular_sets(robot, np.random.default_rng(3), eps=np.logspace(-14, -9, 51), n_base=1)[0]
+    rec = compare.compare(robot, p, s)
+    J = p.jacobian(s.q)
+    sv = np.linalg.svd(ri.dimensionless_jacobian(robot, J), compute_uv=False)
+    det41 = ri.jacobian_det(robot, s.q)
+    d41 = jacobian_det_atol(robot, ri.singular_factors(robot, s.q))
+    full = ((np.abs(det41) - d41) / robot.reach_mm ** 3) / sv[:, 0] ** 5 > 2 * RANK_RTOL * sv[:, 0]
+    assert 0 < full.sum() < len(full)
+    assert rec.near["rank_full_checked"] == int(full.sum()) and rec.near["rank_full_ok"]

@@ -365,3 +365,133 @@ def _far():
     far = _pose(Q0)
     far[:3, 3] = [3000.0, 0.0, 500.0]
     return far[None]
+
+
+# -- more branches: each test names the behaviour it pins ---------------------------------------
+
+def test_rotation_log_below_the_symmetric_part_branch_keeps_its_accuracy():
+    u = np.array([2.0, -1.0, 2.0]) / 3
+    for t in (0.15, 0.6):                                # cos t > −0.99: the skew part, accurate to a few u
+        w = ik.rotation_log(_exp(u, t))
+        assert np.abs(w - u * t).max() <= 16 * EPS * t
+
+
+def test_a_uniformly_scaled_rotation_is_not_rigid():
+    X = _pose(Q0) @ ri.gripper_matrix(ROBOT)
+    X[:3, :3] *= 1 + 2e-6                               # RᵀR = (1 + 4·10⁻⁶) I: inside numpy's default rtol
+    with pytest.raises(ValueError, match="^pose_end must be a rigid transform"):
+        ik.lin_trajectory(ROBOT, Q0, X, 100.0, 0.01)
+
+
+def test_a_pure_reorientation_takes_angle_over_angular_speed():
+    X0 = _pose(Q0) @ ri.gripper_matrix(ROBOT)
+    turned = X0.copy()
+    turned[:3, :3] = X0[:3, :3] @ _exp((1, 0, 0), 0.3)
+    assert len(ik.lin_trajectory(ROBOT, Q0, turned, 100.0, 0.01, angular_speed=2.0)) == 15
+
+
+def test_theta3_guard_direction_from_the_side_and_from_joint_3_only():
+    star = ri.theta3_star_roots(ROBOT)[0]
+    below = np.array([0.0, 0.3, star - 0.25 * DELTA, 0.0, 0.7, 0.0])
+    out, _ = _guard(below)                                         # no history: stay on the side θ' is on
+    assert out[2] == pytest.approx(star - DELTA, abs=4 * EPS)
+    out, _ = _guard(below, motion=np.array([0, 0, 0.0, 9.0, 0, 0]))   # joint 4's motion is not joint 3's
+    assert out[2] == pytest.approx(star - DELTA, abs=4 * EPS)
+
+
+def test_far_targets_are_unreachable_in_every_direction():
+    for p in ([0.0, 3000.0, ROBOT.lambda1], [3000.0, 0.0, 500.0], [0.0, 0.0, 5000.0]):
+        T = _pose(Q0)
+        T[:3, 3] = np.asarray(p) + ROBOT.lambda6 * T[:3, 2]
+        assert not ik.wrist_centre_reachable(ROBOT, T)[0], p
+
+
+def test_the_guarded_method_solves_and_fails_like_the_paper_says():
+    J = ri.jacobian(ROBOT, np.zeros(6))                            # θ'5 = 0: exactly singular
+    with pytest.raises(np.linalg.LinAlgError):
+        ik._step(ROBOT, "guarded", J, np.ones(6), ik.DEFAULTS)
+
+
+def test_truncated_svd_keeps_singular_values_above_rtol_times_the_largest():
+    q = Q0.copy()
+    q[4] = 1e-3
+    J = ri.jacobian(ROBOT, q)
+    s = np.array([1 / ROBOT.reach_mm] * 3 + [1.0] * 3)
+    Js, es = J * s[:, None], np.ones(6) * s
+    U, sv, Vt = np.linalg.svd(Js)
+    rtol = float(sv[-1] / sv[0]) * 1.01                             # σ₆ just below rtol·σ₁: dropped
+    assert sv[1] / sv[0] < 0.99 and sv[0] > 1.01
+    keep = sv > rtol * sv[0]
+    expected = Vt[keep].T @ ((U[:, keep].T @ es) / sv[keep])
+    assert keep.sum() == 5
+    assert np.allclose(ik._step(ROBOT, "svd", J, np.ones(6), ik.DEFAULTS | {"sv_rtol": rtol}), expected, rtol=1e-12, atol=0)
+
+
+def test_a_via_point_at_the_start_of_the_singular_home_is_accepted_after_one_guard():
+    """Start at θ'5 = 0, target the pose at θ'5 = Δ/2: the θ'5 guard moves θ'5 to +Δ (no history: the
+    + side), and the remaining error ≈ λ₆·Δ/2 is within the guards' bound: accepted after that single
+    corrected iteration."""
+    q0 = np.zeros(6)
+    target = _pose(np.array([0, 0, 0, 0, DELTA / 2, 0]))
+    res = ik.solve_trajectory(ROBOT, q0, target[None], method="guarded")
+    assert res.success and [str(s) for s in res.status] == ["converged_guarded"]
+    assert res.theta[0, 4] == DELTA and np.array_equal(res.theta[0, [0, 1, 2, 3, 5]], np.zeros(5))
+    assert res.iterations.tolist() == [1] and res.guard_events.tolist() == [1]
+    assert [str(g) for g in res.guards_fired[0]] == ["theta5_star"]
+    assert res.position_error_mm[0] == pytest.approx(np.linalg.norm(ik.pose_error(_pose(res.theta[0]), target)[:3]))
+    other = ik.solve_trajectory(ROBOT, q0, target[None], method="guarded", encoder_counts=1000, gear_ratio=10)
+    assert other.theta[0, 4] == ri.minimal_increment(1000, 10)
+
+
+def test_one_newton_step_and_the_errors_it_reports():
+    target = _pose(Q0 + 1e-7 * np.array([1, -1, 1, -1, 1, -1.0]))
+    res = ik.solve_trajectory(ROBOT, Q0, target[None], method="plain")
+    assert res.success and res.iterations.tolist() == [1]
+    e = ik.pose_error(_pose(res.theta[0]), target)
+    assert res.position_error_mm[0] == float(np.linalg.norm(e[:3]))
+    assert res.orientation_error_rad[0] == float(np.linalg.norm(e[3:]))
+
+
+def test_every_field_of_a_diverged_and_of_an_unreachable_result():
+    _, res = _solve(method="dls", max_step=1e-6)
+    n = len(res.status)
+    assert str(res.method) == "dls" and res.failed_index == 0
+    assert np.isfinite(res.orientation_error_rad[0]) and np.all(np.isnan(res.orientation_error_rad[1:]))
+    assert np.all(np.isnan(res.joint_step)) and res.guard_events.tolist() == [0] * n
+    assert [list(f) for f in res.guards_fired] == [[]] * n and np.all(np.isnan(res.theta))
+    far = _far()
+    res = ik.solve_trajectory(ROBOT, Q0, far, method="svd")
+    assert str(res.method) == "svd" and res.failed_index == 0 and [str(s) for s in res.status] == ["unreachable"]
+    assert np.isnan(res.orientation_error_rad[0]) and np.isnan(res.position_error_mm[0])
+    assert res.guard_events.tolist() == [0] and [list(f) for f in res.guards_fired] == [[]]
+
+
+def test_the_solver_names_bad_starts_and_poses():
+    with pytest.raises(ValueError, match=r"^theta_start must have shape \(\.\.\., 6\)"):
+        ik.solve_trajectory(ROBOT, np.zeros(5), _far(), check_limits=False)
+    with pytest.raises(ValueError, match=r"^theta_start must have shape \(6,\)"):
+        ik.solve_trajectory(ROBOT, np.zeros((2, 6)), _far(), check_limits=False)
+    with pytest.raises(ValueError, match=r"^poses must have shape \(n, 4, 4\)"):
+        ik.solve_trajectory(ROBOT, np.zeros(6), np.zeros((2, 4, 5)))
+    bad = np.repeat(np.eye(4)[None], 2, axis=0)
+    bad[1, 0, 3] = math.nan
+    with pytest.raises(ValueError, match=r"^poses(\[1\])? must be finite"):
+        ik.solve_trajectory(ROBOT, np.zeros(6), bad)
+
+
+def test_joint_speed_check_names_exactly_the_via_points_over_the_limit():
+    _, res = _solve()
+    dt = 0.004
+    path = np.vstack([Q0, res.theta])
+    ratio1 = np.abs(np.diff(path, axis=0)) / dt                    # ratios at limits of 1 rad/s
+    worst = ratio1.max(axis=1)
+    cut = float(np.median(worst))
+    out = ik.joint_speed_check(Q0, res, dt, np.full(6, cut))
+    assert out["over_limit_via_points"] == np.flatnonzero(worst / cut > 1).tolist()
+    assert 0 < len(out["over_limit_via_points"]) < len(worst)
+    mild = ik.joint_speed_check(Q0, res, dt, np.full(6, worst.max() / 1.5))   # the worst at 1.5
+    assert mild["over_limit_via_points"] == np.flatnonzero(worst / (worst.max() / 1.5) > 1).tolist()
+    assert mild["max_ratio"] == pytest.approx(1.5)
+    failed = ik.solve_trajectory(ROBOT, Q0, _far(), method="plain")
+    none = ik.joint_speed_check(Q0, failed, dt, np.ones(6))
+    assert math.isnan(none["max_ratio"]) and none["over_limit_via_points"] == [] and none["ok"]

@@ -161,3 +161,110 @@ def test_a_chain_of_five_joints_is_rejected():
 def test_unknown_vendor_chain_names_the_known_ones():
     with pytest.raises(ValueError, match=r"no vendor chain named 'x'; known: \['abb_irb2400'"):
         rb.vendor_chain("x")
+
+
+# -- chains the catalogue does not have: a tilted or shifted base, l1 = 0, the wrist centre on axis 1,
+# -- a turned wrist at the zero, a tool off the flange axis ---------------------------------------------
+
+def _with_joint(chain, index, **changes):
+    joints = list(chain.joints)
+    joints[index] = dataclasses.replace(joints[index], **changes)
+    return dataclasses.replace(chain, joints=tuple(joints))
+
+
+def _reproduces(chain, rng) -> ri.Robot:
+    robot = rb.from_vendor_chain(chain)
+    q = _vendor_q(chain, rng, 300)
+    T, T_ref = rb.vendor_flange_pose(robot, q), rb.vendor_forward_kinematics(chain, q)
+    assert np.abs(T[:, :3, 3] - T_ref[:, :3, 3]).max() <= 2 * fk_atol_mm(robot)
+    assert np.abs(T[:, :3, :3] - T_ref[:, :3, :3]).max() <= 2 * FK_ROT_ATOL
+    return robot
+
+
+IRB2400 = rb.vendor_chain("abb_irb2400")
+DH = ("l1", "l2", "l3", "lambda1", "lambda4", "lambda6")
+
+
+@pytest.mark.parametrize("rpy", [(0.0, -math.atan2(0.8, 0.6), 0.0), (math.atan2(0.8, 0.6), 0.0, 0.0), (0.2, 0.1, 0.7)])
+def test_a_tilted_base_keeps_the_dh_and_the_joint_map(rpy, rng):
+    """The whole arm turned in its base: axis 1 at (−0.8, 0, 0.6) or (0, −0.8, 0.6), still pointing up."""
+    original = rb.from_vendor_chain(IRB2400)
+    robot = _reproduces(_with_joint(IRB2400, 0, rpy=rpy), rng)
+    assert all(abs(getattr(robot, k) - getattr(original, k)) <= fk_atol_mm(robot) for k in DH)
+    assert robot.joint_signs == original.joint_signs and np.allclose(robot.joint_offsets, original.joint_offsets,
+                                                                     rtol=0, atol=1e-12)
+    R = rb.rpy_matrix(rpy)
+    assert np.abs(np.asarray(robot.base)[:3, :3] - R).max() <= 4 * FK_ROT_ATOL
+
+
+def test_a_shifted_base_moves_only_the_base_frame(rng):
+    robot = _reproduces(_with_joint(IRB2400, 0, xyz=(0.2, 0.3, 0.1)), rng)
+    original = rb.from_vendor_chain(IRB2400)
+    assert all(abs(getattr(robot, k) - getattr(original, k)) <= fk_atol_mm(robot) for k in DH if k != "lambda1")
+    assert robot.lambda1 == pytest.approx(original.lambda1 + 100.0, abs=fk_atol_mm(robot))
+    assert np.allclose(np.asarray(robot.base)[:3, 3], [200.0, 300.0, 0.0], rtol=0, atol=fk_atol_mm(robot))
+
+
+def test_l1_zero_and_the_wrist_centre_on_axis_1(rng):
+    robot = _reproduces(_with_joint(IRB2400, 1, xyz=(0.0, 0.0, 0.615)), rng)
+    assert robot.l1 == 0.0
+    # forearm folded back so that, at the vendor zero, the wrist centre is on axis 1 (x₀ from joint 2)
+    back = _with_joint(_with_joint(IRB2400, 3, xyz=(-0.05, 0.0, 0.135)), 4, xyz=(-0.05, 0.0, 0.0))
+    robot = _reproduces(back, rng)
+    assert robot.l1 == pytest.approx(100.0, abs=fk_atol_mm(robot))
+    assert np.allclose(np.asarray(robot.base)[:3, 0], [1.0, 0.0, 0.0], rtol=0, atol=4 * FK_ROT_ATOL)
+
+
+def test_a_horizontal_axis_1_keeps_its_direction():
+    chain = _with_joint(IRB2400, 0, axis=(1.0, 0.0, 0.0))
+    robot = rb.from_vendor_chain(chain)
+    assert robot.joint_signs[0] == 1.0
+
+
+@pytest.mark.parametrize("rpy, offset", [((0.3, 0.0, 0.0), 3), ((0.0, 0.2, 0.0), 4)])
+def test_a_wrist_turned_at_the_vendor_zero_gets_joint_offsets(rpy, offset, rng):
+    """Joint 5's frame turned about the forearm (θ'4 ≠ 0 at the vendor zero) or about axis 5 (θ'5 ≠ 0)."""
+    robot = _reproduces(_with_joint(IRB2400, 4, rpy=rpy), rng)
+    assert abs(robot.joint_offsets[offset]) == pytest.approx(max(abs(x) for x in rpy), abs=1e-12)
+
+
+def test_a_tool_beside_the_flange_axis_enters_the_flange_jacobian(rng):
+    chain = dataclasses.replace(IRB2400, tip_xyz=(0.01, 0.05, 0.02), tip_rpy=(0.3, 0.0, -0.2))
+    robot = _reproduces(chain, rng)
+    q = _vendor_q(chain, rng, 100)
+    J = rb.vendor_flange_jacobian(robot, q)
+    fd = _fd_body_jacobian(lambda x: rb.vendor_forward_kinematics(chain, x), q)
+    tol = fd_atol(robot.with_gripper(float(np.linalg.norm(np.asarray(robot.tool)[:3, 3]))))
+    assert np.all(np.abs(J - fd) <= tol), (np.abs(J - fd) / tol).max()
+
+
+def test_closest_points_of_skew_lines_at_any_angle():
+    p1, u1 = np.array([1.0, -2.0, 0.5]), np.array([0.6, 0.8, 0.0])
+    p2, u2 = np.array([3.0, 1.0, -1.0]), np.array([0.0, 0.6, 0.8])
+    a, b = rb._closest_points(p1, u1, p2, u2)
+    d = a - b
+    assert abs(d @ u1) <= 16 * EPS_ and abs(d @ u2) <= 16 * EPS_          # the common normal
+    assert np.linalg.norm(np.cross(a - p1, u1)) <= 16 * EPS_ and np.linalg.norm(np.cross(b - p2, u2)) <= 16 * EPS_
+
+
+EPS_ = float(np.finfo(np.float64).eps) * 10
+
+
+def test_vendor_forward_kinematics_keeps_every_batch_dimension(rng):
+    q = _vendor_q(IRB2400, rng, 6).reshape(2, 3, 6)
+    T = rb.vendor_forward_kinematics(IRB2400, q)
+    assert T.shape == (2, 3, 4, 4)
+    assert np.array_equal(T[1, 2], rb.vendor_forward_kinematics(IRB2400, q[1, 2]))
+
+
+def test_the_joint_map_has_no_negative_zero_and_theta6_offset_zero():
+    for chain in rb.VENDOR_CHAINS:
+        robot = rb.from_vendor_chain(chain)
+        assert robot.joint_offsets[5] == 0.0
+        assert all(math.copysign(1.0, o) > 0 for o in robot.joint_offsets if o == 0.0), robot.joint_offsets
+
+
+def test_the_joint_helper_builds_a_revolute_vendor_joint():
+    j = rb._j([0.1, 0.2, 0.3], [0, 0, 1], -1.5, 2.5, rpy=[0.1, 0.0, 0.0])
+    assert j == rb.VendorJoint((0.1, 0.2, 0.3), (0.1, 0.0, 0.0), (0, 0, 1), -1.5, 2.5, "revolute")
+    assert rb._j((0, 0, 0), (1, 0, 0), -1, 1).rpy == (0.0, 0.0, 0.0)

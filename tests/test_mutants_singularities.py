@@ -299,3 +299,65 @@ def test_jacobian_rank_counts_singular_values_above_rtol_sigma_max():
     assert ri.jacobian_rank(r, q[1], rtol=float(sv[-1] / sv[0])) == 5       # strictly above: not counted
     assert ri.jacobian_rank(r, q[1], rtol=float(sv[-2] / sv[0]) * (1 + 1e-9)) == 4
     assert RANK_RTOL < just_above
+
+
+@pytest.fixture(autouse=True)
+def _fresh_elbow_zeros():
+    """Θ'₃* and Z are cached per robot; start each test without the cache, so that the decimal
+    arctangent runs in the test (mutation testing forks after a run that filled it)."""
+    clear = getattr(getattr(sg, "_elbow_zeros_decimal", None), "cache_clear", None)
+    if clear:
+        clear()
+    yield
+
+
+def test_theta3_star_between_0_and_1_rad_has_its_other_root_in_range():
+    r = ri.Robot(l1=100.0, l2=500.0, l3=600.0, lambda1=400.0, lambda4=346.0, lambda6=80.0)   # Θ'3* ≈ 30°
+    star, other = ri.theta3_star_roots(r)
+    assert 0 < star < 1 and other == star - math.pi
+
+
+@pytest.mark.parametrize("fn", [ri.singular_factors, ri.jacobian_det])
+def test_the_determinant_refuses_what_is_not_a_robot(fn):
+    with pytest.raises(TypeError, match=rf"^(det|{fn.__name__}) \(4\.1\)\W.*\bRobot\b.*got str"):
+        fn("irb1400", np.zeros(6))
+
+
+def test_the_flat_wrist_message_ends_with_the_reason():
+    r = ri.Robot(l1=100.0, l2=500.0, l3=0.0, lambda1=400.0, lambda4=0.0, lambda6=80.0, name="flat")
+    with pytest.raises(ValueError, match=r"; det ⁶J₆ vanishes identically$"):
+        ri.theta3_star_dd(r)
+
+
+def test_double_star_refuses_text_arrays_and_keeps_roots_next_to_tangency():
+    r = ri.IRB1400
+    with pytest.raises(TypeError, match="^theta2 must be (a )?real"):
+        ri.singular_theta3_double_star(r, np.array(["a"]))
+    R = math.hypot(r.l3, r.lambda4)
+    # l2 S2 − l1 = −√(R² − 0.25): the discriminant is 0.25 mm², next to where the two roots merge
+    theta2 = math.asin((r.l1 - math.sqrt(R * R - 0.25)) / r.l2)
+    D = float(ri.theta3_double_star_discriminant(r, theta2))
+    assert 0 < D < 1
+    roots = ri.singular_theta3_double_star(r, theta2)
+    assert np.all(np.isfinite(roots)) and roots[0] != roots[1]
+
+
+def test_shoulder_unreachable_reports_no_range():
+    r = ri.IRB1400
+    lim = list(r.limits)
+    lim[1], lim[2] = (0.0, 0.01), (2.9, 3.0)
+    robot = ri.Robot(l1=r.l1, l2=r.l2, l3=r.l3, lambda1=r.lambda1, lambda4=r.lambda4, lambda6=r.lambda6,
+                     limits=tuple(lim))
+    assert not _brute_force_shoulder(robot, np.linspace(0.0, 0.01, 11)).any()
+    reach = ri.locus_reachability(robot)["shoulder"]
+    assert not reach["reachable"] and reach["theta2_range"] is None and reach["root_reachable"].tolist() == [False, False]
+
+
+def test_one_count_of_a_direct_drive_is_one_turn():
+    assert ri.minimal_increment(1, 1.0) == 2 * math.pi
+
+
+def test_singular_distances_keep_every_batch_dimension(rng):
+    q = rng.uniform(-1, 1, size=(2, 3, 6))
+    d = ri.singular_distances(ri.IRB1400, q)
+    assert d.shape == (2, 3, 3) and np.array_equal(d[1, 2], ri.singular_distances(ri.IRB1400, q[1, 2]))

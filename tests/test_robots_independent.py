@@ -248,3 +248,26 @@ def test_catalogue_entry_equals_rtb_data_xacro(name, rng, catalogue):
     pos, rot = np.abs(T[:, :3, 3] - T_rtb[:, :3, 3]).max(), np.abs(T[:, :3, :3] - T_rtb[:, :3, :3]).max()
     assert pos <= 2 * tol, f"flange position: worst/tol = {pos / (2 * tol):.3g}"
     assert rot <= 2 * FK_ROT_ATOL, f"flange rotation: worst/tol = {rot / (2 * FK_ROT_ATOL):.3g}"
+
+
+#: The paper's θ' against OPW's joint angle: θ'ᵢ = κᵢ·q_opw,ᵢ + cᵢ.  OPW turns joints 2, 3 and 5 about
+#: +y of its zero pose (both arm links vertical) where the paper's z₁, z₂, z₄ point along −y (z₁ =
+#: (S₁, −C₁, 0) at θ'₁ = 0), hence κ = −1 there; joints 1, 4, 6 turn the same way.  At OPW's zero the
+#: forearm is vertical, at the paper's θ'₃ = 0 it is horizontal: c₃ = 90°.  c₆ is free: it turns the
+#: flange frame about z₆, which the catalogue keeps in `tool` (the Fanuc files use 180°).
+KAPPA = (1.0, -1.0, -1.0, 1.0, -1.0, 1.0)
+C_DEG = (0.0, 0.0, 90.0, 0.0, 0.0)
+
+
+@pytest.mark.parametrize("e", ENTRIES, ids=_entry_id)
+def test_catalogue_joint_map_is_the_opw_map_in_the_papers_frames(e, catalogue):
+    robot = catalogue[e["robot"]]
+    s_opw = np.asarray(e["joint_sign_corrections"], dtype=float)
+    o_opw = np.array([_angle(x) for x in e["joint_offsets"]])
+    # q_opw = s_opw·q − o_opw and θ' = s·q + o  ⇒  θ' = s·s_opw·q_opw + s·s_opw·o_opw + o
+    kappa = np.asarray(robot.joint_signs) * s_opw
+    c = kappa * o_opw + np.asarray(robot.joint_offsets)
+    assert tuple(kappa) == KAPPA, kappa
+    diff = np.angle(np.exp(1j * (c[:5] - np.radians(C_DEG))))
+    tol = root_atol_rad() + angle_print_rounding(robot.name, e)
+    assert np.abs(diff).max() <= tol, f"offsets: worst/tol = {np.abs(diff).max() / tol:.3g}"
