@@ -652,8 +652,10 @@ def _loci_check(robot: ri.Robot, q_random: np.ndarray, libraries: Sequence[str] 
                     f"{'' if q is None else ', '.join(f'{n}: {r:.1e}' for n, r in entry['sigma_ratio'].items())} | "
                     f"{dist[k]:.3g} |")
     reachable = [x for x in ("wrist", "elbow", "shoulder") if figures[x]["reachable"]]
+    with_jacobian = sorted({n for x in reachable if figures[x].get("sigma_ratio") for n in figures[x]["sigma_ratio"]})
     summary = (f"reachable within the limits: {', '.join(reachable) or 'none'}; each witnessed rank-deficient by "
-               f"{len(names)} libraries" if not failures else "; ".join(failures))
+               f"{len(with_jacobian)} libraries with a Jacobian ({', '.join(with_jacobian)})"
+               if not failures else "; ".join(failures))
     details = ("| locus | reachable | witness θ' [deg] | σmin/σmax of each library's ⁶J₆ there | nearest random "
                "sample (distance, `singular_distances`) |\n|---|---|---|---|---|\n" + "\n".join(rows) + "\n")
     return Check("loci", not failures and (compared > 0 or not reachable), compared, summary, figures,
