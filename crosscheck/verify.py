@@ -717,10 +717,20 @@ def verify(path_or_text: str | Path, tip: str | None = None, base: str | None = 
         return VerifyResult(source, info, fit, (), n, seed)
     robot = fit.robot
     rng = np.random.default_rng(seed)
-    pose = _pose_check(source, info, fit, n, rng, libraries)
-    cross, cross_result = _crosscheck_check(robot, n, seed, libraries)
+    from . import progress
+
+    def step(name, run):                    # each check a progress step: a bar on a terminal, a line elsewhere
+        with progress.step(f"verify {robot.name}: {name}") as s:
+            out = run()
+            check = out[0] if isinstance(out, tuple) else out
+            s.verdict = f"{'agrees' if check.ok else 'DISAGREES'}: {check.summary}"
+        return out
+
+    pose = step("pose", lambda: _pose_check(source, info, fit, n, rng, libraries))
+    cross, cross_result = step("crosscheck", lambda: _crosscheck_check(robot, n, seed, libraries))
     q_random = smp.uniform_within_limits(robot, n, np.random.default_rng(seed))
-    checks = (pose, cross, _proofs_check(robot), _loci_check(robot, q_random, libraries), _ik_check(robot))
+    checks = (pose, cross, step("proofs", lambda: _proofs_check(robot)),
+              step("loci", lambda: _loci_check(robot, q_random, libraries)), step("ik", lambda: _ik_check(robot)))
     return VerifyResult(source, info, fit, checks, n, seed, {"crosscheck": cross_result})
 
 
