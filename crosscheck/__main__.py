@@ -130,23 +130,10 @@ def _libraries(text: str) -> tuple[str, ...]:
         raise argparse.ArgumentTypeError(str(exc)) from None
 
 
-def _int_in(lo: int, hi: int | None):
-    def parse(text: str) -> int:
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"must be an integer, got {text!r}") from None
-        if value < lo or (hi is not None and value > hi):
-            raise argparse.ArgumentTypeError(f"must be in [{lo}, {hi}], got {value}" if hi is not None
-                                             else f"must be ≥ {lo}, got {value}")
-        return value
-    return parse
-
-
 def _n_default() -> int | None:
     """$CROSSCHECK_N, checked like --n (None: the library default)."""
     text = os.environ.get("CROSSCHECK_N", "")
-    return _int_in(1, MAX_N)(text) if text else None
+    return verify_cmd.int_option("CROSSCHECK_N", 1, MAX_N)(text) if text else None
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -163,9 +150,9 @@ def build_parser() -> argparse.ArgumentParser:
                      help="also refresh the Section 4 table in this README (default path: ./README.md)")
     cc = sub.add_parser("crosscheck", help="compare ref_impl's Jacobians with every installed library")
     cc.add_argument("--robot", choices=sorted(ROBOTS), default="irb1400")
-    cc.add_argument("--n", type=_int_in(1, MAX_N), default=None,
+    cc.add_argument("--n", type=verify_cmd.int_option("--n", 1, MAX_N), default=None,
                     help=f"random configurations, 1 … {MAX_N} (default {DEFAULT_N_RANDOM}, or $CROSSCHECK_N)")
-    cc.add_argument("--seed", type=_int_in(0, None), default=DEFAULT_SEED, help="seed ≥ 0 (default %(default)s)")
+    cc.add_argument("--seed", type=verify_cmd.int_option("--seed", 0, None), default=DEFAULT_SEED, help="seed ≥ 0 (default %(default)s)")
     cc.add_argument("--libraries", type=_libraries, default=None,
                     help=f"comma-separated, among: {', '.join(libraries.names())} (default: every installed one)")
     cc.add_argument("--arm", action="append", default=[], choices=sorted(arms.ARMS),
@@ -189,7 +176,7 @@ def main(argv: list[str] | None = None) -> int:
             try:
                 args.n = _n_default()
             except argparse.ArgumentTypeError as exc:
-                parser.error(f"CROSSCHECK_N {exc}")
+                parser.error(str(exc))
         wanted = args.libraries or libraries.available() or libraries.names()    # none installed: name them all
         _require(parser, args.command, tuple(libraries.REQUIRES[n] for n in wanted))
     else:

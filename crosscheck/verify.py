@@ -819,7 +819,7 @@ def write_report(result: VerifyResult, out_dir: str | Path | None = None) -> Pat
 
 # -- command line -------------------------------------------------------------------------------
 
-def _int_in(option: str, lo: int, hi: int | None):
+def int_option(option: str, lo: int, hi: int | None):
     """An argparse type: an integer in [lo, hi] (hi None: no upper bound)."""
     def parse(text: str) -> int:
         try:
@@ -853,9 +853,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     parser.add_argument("path", metavar="PATH", help="a URDF, a xacro, or a ROS-Industrial opw_parameters_*.yaml")
     parser.add_argument("--tip", default=None, help="tip link (default: tool0 if present, else the single leaf)")
     parser.add_argument("--base", default=None, help="base link (default: the root link)")
-    parser.add_argument("--n", type=_int_in("--n", 1, MAX_N), default=DEFAULT_N,
+    parser.add_argument("--n", type=int_option("--n", 1, MAX_N), default=DEFAULT_N,
                         help=f"random configurations (default {DEFAULT_N}, at most {MAX_N})")
-    parser.add_argument("--seed", type=_int_in("--seed", 0, None), default=DEFAULT_SEED, help=f"seed (default {DEFAULT_SEED})")
+    parser.add_argument("--seed", type=int_option("--seed", 0, None), default=DEFAULT_SEED, help=f"seed (default {DEFAULT_SEED})")
     parser.add_argument("--out", type=Path, default=None, help="report folder (default ./verify-<robot name>/)")
     parser.add_argument("--json", action="store_true", help="print one JSON object on stdout")
     parser.add_argument("--xacro-arg", dest="xacro_args", action="append", type=_xacro_arg, default=[],
