@@ -81,6 +81,12 @@ def _cmd_report(args) -> int:
 
 def _cmd_crosscheck(args) -> int:
     from . import compare, progress, render
+    selected = args.libraries or libraries.available()
+    if args.arm and not any(libraries.Capability.URDF in libraries.get(n).capabilities for n in selected):
+        print(f"crosscheck: error: --arm needs a library that reads URDF chains; none of {', '.join(selected)} does "
+              f"(those that do: {', '.join(n for n in libraries.available() if libraries.Capability.URDF in libraries.get(n).capabilities)})",
+              file=sys.stderr)
+        return 2
     results = []
     with progress.step(f"cross-check {args.robot}") as step:
         results.append(compare.run(ROBOTS[args.robot], n_random=args.n, seed=args.seed, libraries=args.libraries))

@@ -70,3 +70,9 @@ def test_a_bad_crosscheck_n_environment_variable_is_a_usage_error(monkeypatch, c
     with pytest.raises(SystemExit) as exc:
         main(["crosscheck", "--libraries", "pinocchio"])
     assert exc.value.code == 2 and "CROSSCHECK_N" in capsys.readouterr().err
+
+
+def test_an_arm_with_no_library_that_reads_urdf_is_a_usage_error(capsys):
+    assert main(["crosscheck", "--n", "3", "--arm", "ur5", "--libraries", "opw"]) == 2
+    err = capsys.readouterr().err
+    assert "reads URDF chains" in err and "Traceback" not in err
