@@ -116,9 +116,351 @@ HAND_MUTANTS = (
                "    return Bounds(CHAIN_REL * reach_mm + 10 * move,", "float32_origin_bounds (FK) ×10"),
 )
 
-#: Verdicts on surviving mutants that no test can kill, keyed by "function: mutated line" (the
-#: function without its mutant number, the line as `mutmut show` prints it after "+").
-VERDICTS: dict[str, str] = {}
+#: Verdicts on the mutants no test detects, keyed by "function: mutated line" (the function without
+#: its mutant number, the added line of `mutmut show`), so that they survive renumbering.  A verdict
+#: starts with "equivalent" (no test can tell the mutant from the original, or only at bit-for-bit
+#: equal floats: "equivalent in practice"), "message" (only an error message's text changes) or
+#: "survives" (a real gap, with what a killing test would need).
+VERDICTS: dict[str, str] = {
+    'crosscheck.compare.x__fk_and_entries: lin_atol_mm=float(p.jac_atol[0, 0]), ang_atol=float(p.jac_atol[4, 0]),':
+        'equivalent: every Bounds (crosscheck.tolerances) has equal linear rows and equal angular rows',
+    'crosscheck.compare.x__fk_and_entries: lin_atol_mm=float(p.jac_atol[1, 0]), ang_atol=float(p.jac_atol[3, 0]),':
+        'equivalent: every Bounds (crosscheck.tolerances) has equal linear rows and equal angular rows',
+    'crosscheck.compare.x__near_singular: "sigma_min_at_zero_ok": bool(np.all(sv[zero, -1] < sigma_zero_bound)),':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'crosscheck.compare.x__near_singular: "sign41_ok": _sign_ok(s, det41, near & (np.abs(det41) >= det41_atol)),':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'crosscheck.compare.x__near_singular: "sign41_ok": _sign_ok(s, det41, near | (np.abs(det41) > det41_atol)),':
+        'survives: on every set the cross-check builds the ±ε sign relation of (4.1) also holds far from the locus (ε up to 10⁻¹), so widening the mask changes no verdict',
+    'crosscheck.compare.x__near_singular: "slope41_ok": bool(np.all(np.abs(slope41 - order) < SLOPE_BAND)),':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'crosscheck.compare.x__near_singular: "slope_lib_ok": bool(np.all(np.abs(slope_lib - order) < SLOPE_BAND)),':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'crosscheck.compare.x__near_singular: det_d_low = (np.abs(det41) + det41_atol) / robot.reach_mm ** 3':
+        'equivalent in practice: det41_atol/reach³ (≈ 10⁻¹⁶) is three orders below 2·RANK_RTOL·σ_max⁶, so adding instead of subtracting it moves no sample across the rank-6 requirement',
+    'crosscheck.compare.x__near_singular: fit = (s.eps != 1) & near':
+        'equivalent: ε = 0 has np.sign 0, so _slopes never puts it on either side of the fit',
+    'crosscheck.compare.x__near_singular: must_be_full = det_d_low / sv[:, 0] ** 5 >= 2 * RANK_RTOL * sv[:, 0]':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'crosscheck.compare.x__near_singular: rank = np.sum(sv > RANK_RTOL * sv[:, :1], axis=+1)':
+        'equivalent: on the 2-D arrays here axis=+1 is axis=-1',
+    'crosscheck.compare.x__near_singular: rank = np.sum(sv > RANK_RTOL / sv[:, :1], axis=-1)':
+        'equivalent: σ_max ≥ 1 (column 6 of the dimensionless ⁶J₆ is the unit vector e₆); the σ the rank reads are rounding-level at ε = 0 or above 2·RANK_RTOL·σ_max where rank 6 is required, so on the same side of RANK_RTOL/σ_max as of RANK_RTOL·σ_max',
+    'crosscheck.compare.x__near_singular: rank = np.sum(sv >= RANK_RTOL * sv[:, :1], axis=-1)':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'crosscheck.compare.x__near_singular: resolved = np.abs(det_lu) > RESOLVED * lu_atol':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'crosscheck.compare.x__near_singular: sv = np.linalg.svd(Jd, compute_uv=None)':
+        'equivalent: compute_uv=None is falsy like False: numpy returns the singular values only',
+    'crosscheck.compare.x__sign_ok: ok &= bool(np.sign(det[plus][0]) / np.sign(det[minus][0]) == (-1) ** s.order)':
+        'equivalent: the masks keep only |det| above its rounding bound, so both signs are ±1, for which a/b = a·b',
+    'crosscheck.compare.x_compare: T_ref, J_ref = reference if (reference is not None) and False else (ri.forward_kinematics(robot, s.q), ri.jacobian(robot, s.q))':
+        'equivalent: the reference is recomputed instead of reused: the same values',
+    'crosscheck.compare.x_compare: rec.det_sv_ratio_max = float((np.abs(np.prod(sv, axis=+1) - np.abs(det41)) / sv_atol).max())':
+        'equivalent: on the 2-D arrays here axis=+1 is axis=-1',
+    'crosscheck.section4.x_gripper_displacement: X = ri.gripper_pose(robot, np.stack([q, q - step]))':
+        "equivalent: a step ±δ of one joint turns the gripper point about that joint's axis; the chord |R(±δ)p − p| is the same",
+    'crosscheck.section4.x_section4_claims: claims.append(_exact("rank_corrected", int(min(ri.jacobian_rank(robot, q4 + e5), ri.jacobian_rank(robot, q4 + e5))),':
+        "equivalent: the rank at θ'5 = ±Δθ'5min is 6 on both sides (σ_min = 4·10⁻⁶ ≫ RANK_RTOL·σ_max), so the min over the two is either",
+    'crosscheck.section4.x_section4_claims: claims.append(_exact("rank_corrected", int(min(ri.jacobian_rank(robot, q4 - e5), ri.jacobian_rank(robot, q4 - e5))),':
+        "equivalent: the rank at θ'5 = ±Δθ'5min is 6 on both sides (σ_min = 4·10⁻⁶ ≫ RANK_RTOL·σ_max), so the min over the two is either",
+    'crosscheck.section4.x_section4_claims: claims.append(_exact("rank_theta3_dstar", int(ri.jacobian_rank(robot, q6[1]))))':
+        "equivalent: both Θ'3** roots lie on the shoulder locus; the rank is 5 at either",
+    'crosscheck.section4.x_section4_claims: delta = ri.minimal_increment(ENCODER_COUNTS, )':
+        "equivalent: minimal_increment's default gear ratio, 100, is the paper's GEAR_RATIO",
+    'crosscheck.section4.x_section4_claims: moved3 = max(gripper_displacement(gripper, q6[0], 3, s * delta) for s in (1, +1))':
+        'equivalent: the displacements for ±Δ are chords of the same rotation about one joint axis: equal',
+    'crosscheck.section4.x_section4_claims: moved5 = max(gripper_displacement(gripper, q4, 5, s * delta) for s in (1, +1))':
+        'equivalent: the displacements for ±Δ are chords of the same rotation about one joint axis: equal',
+    'crosscheck.section4.x_section4_claims: zero_bound = abs(robot.l2 / f[0] * f[1]) * (factor_atol_mm(robot) + root_atol_rad() * math.hypot(robot.l3, robot.lambda4))':
+        'equivalent: f[0] = S5 = sin 90° = 1 exactly at the Fig. 6 configuration',
+    'crosscheck.section4.x_section4_claims: zero_ok = abs(det_dstar) <= zero_bound and abs(det_lu) < lu_bound and p.value <= lu_bound':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'crosscheck.section4.x_section4_claims: zero_ok = abs(det_dstar) <= zero_bound and abs(det_lu) <= lu_bound and p.value < lu_bound':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x__check_pose: P = np.asarray(pose, )':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.ik.x__check_pose: P = np.asarray(pose, dtype=None)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.ik.x__check_pose: if not (np.allclose(R.T @ R, np.eye(3), rtol=0, atol=POSE_ORTHO_ATOL) and np.linalg.det(R) >= 0 and np.array_equal(P[3], [0, 0, 0, 1])):':
+        'equivalent: a matrix that passed RᵀR ≈ I has det ≈ ±1, never 0',
+    'ref_impl.ik.x__step: keep = sv >= opts["sv_rtol"] * sv[0]':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x__step: lam = opts["damping"] * (1 - (w / w0)) if w <= w0 else 0.0':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x_apply_guards: if abs(off) <= delta3:':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x_apply_guards: if abs(off5) <= delta5:':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x_apply_guards: names3 = ["theta3_star", "theta3_star-pi"] + ["theta3_double_star"] * 3':
+        'equivalent: zip stops at the (at most 4) loci: a longer list of names is never read',
+    'ref_impl.ik.x_circ_trajectory: X[:, :3, 3] = center + np.einsum("NIJ,J->NI", rot, r0)':
+        'equivalent: einsum subscripts are labels; upper-case letters name the same contraction',
+    'ref_impl.ik.x_circ_trajectory: if ang(rm) >= sweep:':
+        "equivalent: the mid point at the end's angle would be the end point, which makes the three points collinear (refused above)",
+    'ref_impl.ik.x_circ_trajectory: if math.sqrt(nn) < COLLINEAR_RTOL * math.sqrt(float(ab @ ab) * float(ac @ ac)):':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x_circ_trajectory: n = _steps(radius * sweep, 1.0, speed, None, dt)':
+        'equivalent: with angular_speed None _steps does not read the angle',
+    'ref_impl.ik.x_circ_trajectory: raise ValueError("INTERNAL: THE MID POINT IS NOT BETWEEN START AND END ON THE ARC")':
+        'equivalent (dead code): three points on a circle, oriented by the normal (b − a) × (c − a), have the mid point between start and end: this internal check cannot fire',
+    'ref_impl.ik.x_circ_trajectory: raise ValueError("XXinternal: the mid point is not between start and end on the arcXX")':
+        'equivalent (dead code): three points on a circle, oriented by the normal (b − a) × (c − a), have the mid point between start and end: this internal check cannot fire',
+    'ref_impl.ik.x_circ_trajectory: raise ValueError(None)':
+        'equivalent (dead code): three points on a circle, oriented by the normal (b − a) × (c − a), have the mid point between start and end: this internal check cannot fire',
+    'ref_impl.ik.x_circ_trajectory: w = rotation_log(X0[:3, :3].T @ X1[:3, :4])':
+        'equivalent: rotation_log reads only the top-left 3x3 block (skew part and trace), which the (3, 4) product shares with the (3, 3) one',
+    'ref_impl.ik.x_circ_trajectory: w = rotation_log(X0[:3, :4].T @ X1[:3, :3])':
+        'equivalent: rotation_log reads only the top-left 3x3 block (skew part and trace), which the (3, 4) product shares with the (3, 3) one',
+    'ref_impl.ik.x_joint_speed_check: limits = np.asarray(speed_limits, )':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.ik.x_joint_speed_check: limits = np.asarray(speed_limits, dtype=None)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.ik.x_joint_speed_check: solved = ~np.isnan(ratio[:, 1])':
+        'equivalent: an unsolved via-point has a NaN row: every column is NaN',
+    'ref_impl.ik.x_lin_trajectory: w = rotation_log(X0[:3, :3].T @ X1[:3, :4])':
+        'equivalent: rotation_log reads only the top-left 3x3 block (skew part and trace), which the (3, 4) product shares with the (3, 3) one',
+    'ref_impl.ik.x_lin_trajectory: w = rotation_log(X0[:3, :4].T @ X1[:3, :3])':
+        'equivalent: rotation_log reads only the top-left 3x3 block (skew part and trace), which the (3, 4) product shares with the (3, 3) one',
+    'ref_impl.ik.x_pose_error: dp = np.einsum("...KI,...K->...I", R, T_target[..., :3, 3] - T[..., :3, 3])':
+        'equivalent: einsum subscripts are labels; upper-case letters name the same contraction',
+    'ref_impl.ik.x_pose_error: return np.concatenate([dp, rotation_log(np.swapaxes(R, -1, -2) @ T_target[..., :3, :4])], axis=-1)':
+        'equivalent: rotation_log reads only the top-left 3x3 block (skew part and trace), which the (3, 4) product shares with the (3, 3) one',
+    'ref_impl.ik.x_rotation_exp: axis = np.where(angle[..., None] > 0, w / np.where(angle > 0, angle, 1.0)[..., None], [0.0, 0.0, 2.0])':
+        "equivalent: at angle 0 the rotation is the identity whatever the axis (np.where's other branch is computed but not used)",
+    'ref_impl.ik.x_rotation_exp: axis = np.where(angle[..., None] > 0, w / np.where(angle > 0, angle, 1.0)[..., None], [0.0, 1.0, 1.0])':
+        "equivalent: at angle 0 the rotation is the identity whatever the axis (np.where's other branch is computed but not used)",
+    'ref_impl.ik.x_rotation_exp: axis = np.where(angle[..., None] > 0, w / np.where(angle > 0, angle, 1.0)[..., None], [1.0, 0.0, 1.0])':
+        "equivalent: at angle 0 the rotation is the identity whatever the axis (np.where's other branch is computed but not used)",
+    'ref_impl.ik.x_rotation_exp: axis = np.where(angle[..., None] > 0, w / np.where(angle > 0, angle, 2.0)[..., None], [0.0, 0.0, 1.0])':
+        "equivalent: at angle 0 the rotation is the identity whatever the axis (np.where's other branch is computed but not used)",
+    'ref_impl.ik.x_rotation_exp: axis = np.where(angle[..., None] > 0, w / np.where(angle >= 0, angle, 1.0)[..., None], [0.0, 0.0, 1.0])':
+        "equivalent: at angle 0 the rotation is the identity whatever the axis (np.where's other branch is computed but not used)",
+    'ref_impl.ik.x_rotation_exp: axis = np.where(angle[..., None] >= 0, w / np.where(angle > 0, angle, 1.0)[..., None], [0.0, 0.0, 1.0])':
+        "equivalent: at angle 0 the rotation is the identity whatever the axis (np.where's other branch is computed but not used)",
+    'ref_impl.ik.x_rotation_exp: w = np.asarray(w, )':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.ik.x_rotation_exp: w = np.asarray(w, dtype=None)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.ik.x_rotation_log: R = np.asarray(R, )':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.ik.x_rotation_log: R = np.asarray(R, dtype=None)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.ik.x_rotation_log: axis *= np.where(np.sum(axis * w[near_pi], +1, keepdims=True) < 0, -1.0, 1.0)':
+        'equivalent: on the 2-D arrays here axis=+1 is axis=-1',
+    'ref_impl.ik.x_rotation_log: axis *= np.where(np.sum(axis * w[near_pi], -1, keepdims=True) <= 0, -1.0, 1.0)':
+        'equivalent: Σ axis·w = 0 only at exactly π, where u·π and −u·π are the same rotation',
+    'ref_impl.ik.x_rotation_log: axis /= np.linalg.norm(axis, axis=+1, keepdims=True)':
+        'equivalent: on the 2-D arrays here axis=+1 is axis=-1',
+    'ref_impl.ik.x_rotation_log: axis /= np.where(np.sum(axis * w[near_pi], -1, keepdims=True) < 0, -1.0, 1.0)':
+        'equivalent: the factor is ±1, and dividing by ±1 is multiplying by it',
+    'ref_impl.ik.x_rotation_log: cos = np.clip((np.trace(R, axis1=-2, axis2=-1) - 1) / 2, -1.0, 2.0)   # |cos| ≤ 1 up to rounding':
+        'equivalent in practice: (tr R − 1)/2 leaves [−1, 1] only by rounding (≤ 2 u); arctan2 and the symmetric-part axis do not see that',
+    'ref_impl.ik.x_rotation_log: cos = np.clip((np.trace(R, axis1=-2, axis2=-1) - 1) / 2, -1.0, None)   # |cos| ≤ 1 up to rounding':
+        'equivalent in practice: (tr R − 1)/2 leaves [−1, 1] only by rounding (≤ 2 u); arctan2 and the symmetric-part axis do not see that',
+    'ref_impl.ik.x_rotation_log: cos = np.clip((np.trace(R, axis1=-2, axis2=-1) - 1) / 2, -2.0, 1.0)   # |cos| ≤ 1 up to rounding':
+        'equivalent in practice: (tr R − 1)/2 leaves [−1, 1] only by rounding (≤ 2 u); arctan2 and the symmetric-part axis do not see that',
+    'ref_impl.ik.x_rotation_log: cos = np.clip((np.trace(R, axis1=-2, axis2=-1) - 1) / 2, None, 1.0)   # |cos| ≤ 1 up to rounding':
+        'equivalent in practice: (tr R − 1)/2 leaves [−1, 1] only by rounding (≤ 2 u); arctan2 and the symmetric-part axis do not see that',
+    'ref_impl.ik.x_rotation_log: k = np.argmax(np.diagonal(B, axis1=-2, axis2=-1), axis=+1)':
+        'equivalent: on the 2-D arrays here axis=+1 is axis=-1',
+    'ref_impl.ik.x_rotation_log: near_pi = cos <= -0.99':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x_rotation_log: scale = np.where(s > 0, angle / s, 2.0)':
+        'equivalent: where s = 0 the skew part w is 0, so the scale multiplies zero (and next to π the symmetric part replaces it)',
+    'ref_impl.ik.x_rotation_log: with np.errstate(divide="ignore"):':
+        "equivalent: numpy's errstate only decides whether a RuntimeWarning is printed",
+    'ref_impl.ik.x_rotation_log: with np.errstate(invalid="ignore", ):':
+        "equivalent: numpy's errstate only decides whether a RuntimeWarning is printed",
+    'ref_impl.ik.x_rotation_log: with np.errstate(invalid="ignore", divide=None):':
+        "equivalent: numpy's errstate only decides whether a RuntimeWarning is printed",
+    'ref_impl.ik.x_rotation_log: with np.errstate(invalid=None, divide="ignore"):':
+        "equivalent: numpy's errstate only decides whether a RuntimeWarning is printed",
+    'ref_impl.ik.x_solve_trajectory: big = float(np.max(np.abs(dtheta))) if (np.all(np.isfinite(dtheta))) or True else math.inf':
+        'survives: a non-finite increment needs a non-finite Jacobian or error, which the validated inputs exclude; the guard against it is not reached by any test',
+    'ref_impl.ik.x_solve_trajectory: events[k] = 1':
+        'survives: only observable where a guard fires twice in one via-point, or after a Newton step, or at a later via-point with zero joint history; no IK test builds such a trajectory (the scenarios of crosscheck.ik_scenarios do, but they are slow)',
+    'ref_impl.ik.x_solve_trajectory: fired_log[k] = names':
+        'survives: only observable where a guard fires twice in one via-point, or after a Newton step, or at a later via-point with zero joint history; no IK test builds such a trajectory (the scenarios of crosscheck.ik_scenarios do, but they are slow)',
+    'ref_impl.ik.x_solve_trajectory: for it in range(opts["max_iter"] + 2):':
+        'equivalent: the loop breaks at it = max_iter, so the extra iteration never runs',
+    'ref_impl.ik.x_solve_trajectory: if big >= opts["max_step"]:':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x_solve_trajectory: if ep < opts["tol_mm"] and er <= opts["tol_rad"]:':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x_solve_trajectory: if ep <= opts["tol_mm"] and er < opts["tol_rad"]:':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x_solve_trajectory: if events[k] and ep < opts["tol_mm"] + guard_mm and er <= opts["tol_rad"] + guard_rad:':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x_solve_trajectory: if events[k] and ep <= opts["tol_mm"] + guard_mm and er < opts["tol_rad"] + guard_rad:':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x_solve_trajectory: if state in ("converged", "CONVERGED_GUARDED") and opts["check_limits"]:':
+        "survives: needs a via-point accepted within the guards' bound (converged_guarded) outside the joint limits",
+    'ref_impl.ik.x_solve_trajectory: if state in ("converged", "XXconverged_guardedXX") and opts["check_limits"]:':
+        "survives: needs a via-point accepted within the guards' bound (converged_guarded) outside the joint limits",
+    'ref_impl.ik.x_solve_trajectory: increment = None':
+        'survives: only observable where a guard fires twice in one via-point, or after a Newton step, or at a later via-point with zero joint history; no IK test builds such a trajectory (the scenarios of crosscheck.ik_scenarios do, but they are slow)',
+    'ref_impl.ik.x_solve_trajectory: increment = corrected + theta':
+        'survives: only observable where a guard fires twice in one via-point, or after a Newton step, or at a later via-point with zero joint history; no IK test builds such a trajectory (the scenarios of crosscheck.ik_scenarios do, but they are slow)',
+    'ref_impl.ik.x_solve_trajectory: increment = np.zeros(7)':
+        'equivalent: the history vectors are read at indices 2 and 4 only; a 7th zero is never used',
+    'ref_impl.ik.x_solve_trajectory: just_guarded = False':
+        'survives: only observable where a guard fires twice in one via-point, or after a Newton step, or at a later via-point with zero joint history; no IK test builds such a trajectory (the scenarios of crosscheck.ik_scenarios do, but they are slow)',
+    'ref_impl.ik.x_solve_trajectory: just_guarded = None':
+        'equivalent: None is falsy like False',
+    'ref_impl.ik.x_solve_trajectory: just_guarded = True':
+        'survives: only observable where a guard fires twice in one via-point, or after a Newton step, or at a later via-point with zero joint history; no IK test builds such a trajectory (the scenarios of crosscheck.ik_scenarios do, but they are slow)',
+    'ref_impl.ik.x_solve_trajectory: outside = np.flatnonzero((theta < lim[:, 0]) | (theta >= lim[:, 1]))':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x_solve_trajectory: outside = np.flatnonzero((theta <= lim[:, 0]) | (theta > lim[:, 1]))':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x_solve_trajectory: poses = np.asarray(poses, )':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.ik.x_solve_trajectory: poses = np.asarray(poses, dtype=None)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.ik.x_solve_trajectory: previous_motion = None':
+        'survives: only observable where a guard fires twice in one via-point, or after a Newton step, or at a later via-point with zero joint history; no IK test builds such a trajectory (the scenarios of crosscheck.ik_scenarios do, but they are slow)',
+    'ref_impl.ik.x_solve_trajectory: previous_motion = np.zeros(7)':
+        'equivalent: the history vectors are read at indices 2 and 4 only; a 7th zero is never used',
+    'ref_impl.ik.x_solve_trajectory: previous_motion = theta + start':
+        'survives: only observable where a guard fires twice in one via-point, or after a Newton step, or at a later via-point with zero joint history; no IK test builds such a trajectory (the scenarios of crosscheck.ik_scenarios do, but they are slow)',
+    'ref_impl.ik.x_solve_trajectory: state, message = "max_iterations", "XXXX"':
+        'equivalent: the initial message is replaced before any failure is reported',
+    'ref_impl.ik.x_wrist_centre_reachable: if any(lo < x <= hi for x in d):':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x_wrist_centre_reachable: if any(lo <= x < hi for x in d):':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.jacobian.x_jacobian: flat = q.reshape(-2, N_JOINTS)':
+        "equivalent: numpy's reshape takes any negative size as the one inferred dimension",
+    'ref_impl.jacobian.x_jacobian_from_links: omega = np.einsum("...KR,...K->...R", R, u)':
+        'equivalent: einsum subscripts are labels; upper-case letters name the same contraction',
+    'ref_impl.jacobian.x_jacobian_from_links: u = np.asarray(axes, )':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.jacobian.x_jacobian_from_links: u = np.asarray(axes, dtype=None)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.jacobian.x_jacobian_from_links: u_cross_d = np.stack([-d[..., 1], d[..., 0], np.zeros_like(d[..., 1])], axis=-1)':
+        'equivalent: d[..., 0] and d[..., 1] have the same shape and dtype: zeros_like gives the same zeros',
+    'ref_impl.jacobian.x_jacobian_from_links: v = np.einsum("...KR,...K->...R", R, np.cross(u, d))':
+        'equivalent: einsum subscripts are labels; upper-case letters name the same contraction',
+    'ref_impl.jacobian.x_jacobian_from_links: v = np.einsum("...KR,...K->...R", R, u_cross_d)':
+        'equivalent: einsum subscripts are labels; upper-case letters name the same contraction',
+    'ref_impl.kinematics.x_axis_angle_matrix: theta = np.asarray(theta, )':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.kinematics.x_axis_angle_matrix: theta = np.asarray(theta, dtype=None)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.kinematics.x_axis_angle_matrix: u = np.asarray(axes, )':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.kinematics.x_axis_angle_matrix: u = np.asarray(axes, dtype=None)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.kinematics.x_dh_transform: theta, d, a, ca, sa = np.broadcast_arrays(*(np.asarray(x, )':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.kinematics.x_dh_transform: theta, d, a, ca, sa = np.broadcast_arrays(*(np.asarray(x, dtype=None)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.robots.x__origin: T[:3, 3] = np.asarray(xyz, ) * MM_PER_M':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.robots.x__origin: T[:3, 3] = np.asarray(xyz, dtype=None) * MM_PER_M':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.robots.x_from_vendor_chain: P1, O1 = _closest_points(p[0], u[0], p[1], u[2])':
+        'equivalent: axes 2 and 3 are parallel (checked just before), so the line through joint 2 along u₃ is the line along u₂',
+    'ref_impl.robots.x_from_vendor_chain: axes.append(_unit(T[:3, :3] @ np.asarray(j.axis, )))':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.robots.x_from_vendor_chain: axes.append(_unit(T[:3, :3] @ np.asarray(j.axis, dtype=None)))':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.robots.x_from_vendor_chain: ez = np.array([0.0, 0.0, 2.0])':
+        'equivalent: ez scaled by 2 keeps the sign of u₀·ez',
+    'ref_impl.robots.x_from_vendor_chain: f"wrist axes 4 and 5 do not meet (distance {np.linalg.norm(c4 + c5):.6g} mm)")':
+        'message: only the distance printed in the error message changes (c4 + c5 instead of c4 − c5)',
+    'ref_impl.robots.x_from_vendor_chain: for a, b, rel in ((0, 1, "⊥"), (1, 2, "XX∥XX"), (2, 3, "⊥"), (3, 4, "⊥"), (4, 5, "⊥")):':
+        'equivalent: rel is only compared with "⊥"; any other text means parallel',
+    'ref_impl.robots.x_from_vendor_chain: lam1, l1 = float(z0 @ (O1 + O0)), float(x0 @ (O1 - O0))':
+        'equivalent: O₀ is on axis 1 level with the vendor base origin, so z₀·O₀ = 0 and z₀·(O₁ + O₀) = z₀·(O₁ − O₀)',
+    'ref_impl.robots.x_from_vendor_chain: lateral = float(u[2] @ (wc - O1))':
+        'message: |lateral| is what is checked and u₃ = ±u₂ (parallel, checked before): only the sign printed in the error message can change',
+    'ref_impl.robots.x_from_vendor_chain: require(abs(lateral) < GEOMETRY_ATOL, f"a lateral offset of {lateral:.6g} mm between joint 2 and the wrist centre")':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.robots.x_from_vendor_chain: require(c < GEOMETRY_ATOL if rel == "⊥" else abs(c - 1) <= GEOMETRY_ATOL,':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.robots.x_from_vendor_chain: require(c <= GEOMETRY_ATOL if rel == "⊥" else abs(c - 1) < GEOMETRY_ATOL,':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.robots.x_from_vendor_chain: require(d6 < GEOMETRY_ATOL, f"wrist axis 6 misses the wrist centre by {d6:.6g} mm")':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.robots.x_from_vendor_chain: require(np.linalg.norm((O3 - O2) - l3 * x3) < GEOMETRY_ATOL, "axis 4 does not cross the arm plane at right angles")':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.robots.x_from_vendor_chain: require(np.linalg.norm((O3 - O2) - l3 * x3) <= GEOMETRY_ATOL, "AXIS 4 DOES NOT CROSS THE ARM PLANE AT RIGHT ANGLES")':
+        "equivalent (dead code): after 'axes 3 ⊥ 4' and 'no lateral offset', O₃ − O₂ is ⊥ axis 4 and ⊥ u₂, so it is l₃·x₃ and this check cannot fail",
+    'ref_impl.robots.x_from_vendor_chain: require(np.linalg.norm((O3 - O2) - l3 * x3) <= GEOMETRY_ATOL, "XXaxis 4 does not cross the arm plane at right anglesXX")':
+        "equivalent (dead code): after 'axes 3 ⊥ 4' and 'no lateral offset', O₃ − O₂ is ⊥ axis 4 and ⊥ u₂, so it is l₃·x₃ and this check cannot fail",
+    'ref_impl.robots.x_from_vendor_chain: require(np.linalg.norm((O3 - O2) - l3 * x3) <= GEOMETRY_ATOL, None)':
+        "equivalent (dead code): after 'axes 3 ⊥ 4' and 'no lateral offset', O₃ − O₂ is ⊥ axis 4 and ⊥ u₂, so it is l₃·x₃ and this check cannot fail",
+    'ref_impl.robots.x_from_vendor_chain: require(np.linalg.norm(c4 - c5) < GEOMETRY_ATOL,':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.robots.x_from_vendor_chain: x0 = _unit(radial) if np.linalg.norm(radial) > GEOMETRY_ATOL else _unit((O1 - P1) + ((O1 - P1) @ z0) * z0)':
+        'equivalent: O₁ − P₁ is the common normal of axes 1 and 2, so it is ⊥ z₀ and its z₀ component (added or subtracted) is 0',
+    'ref_impl.robots.x_from_vendor_chain: x0 = _unit(radial) if np.linalg.norm(radial) >= GEOMETRY_ATOL else _unit((O1 - P1) - ((O1 - P1) @ z0) * z0)':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.robots.x_from_vendor_chain: z3 = u[3] if u[3] @ (wc - O3) > 0 else -u[3]':
+        'equivalent: u₃·(wc − O₃) = ±λ₄ is 0 only for λ₄ = 0, where either direction of z₃ describes the chain',
+    'ref_impl.robots.x_from_vendor_chain: z3 = u[3] if u[3] @ (wc - O3) >= 1 else -u[3]':
+        'equivalent in practice: u₃·(wc − O₃) = ±λ₄, and |λ₄| ≥ 1 mm for any arm',
+    'ref_impl.robots.x_vendor_flange_jacobian: J6 = jacobian(robot, theta_from_vendor(robot, q)) / np.asarray(robot.joint_signs)':
+        'equivalent: the factor is ±1, and dividing by ±1 is multiplying by it',
+    'ref_impl.robots.x_vendor_flange_jacobian: return np.concatenate([np.einsum("KI,...KJ->...IJ", R, v), np.einsum("ki,...kj->...ij", R, w)], axis=-2)':
+        'equivalent: einsum subscripts are labels; upper-case letters name the same contraction',
+    'ref_impl.robots.x_vendor_flange_jacobian: return np.concatenate([np.einsum("ki,...kj->...ij", R, v), np.einsum("KI,...KJ->...IJ", R, w)], axis=-2)':
+        'equivalent: einsum subscripts are labels; upper-case letters name the same contraction',
+    'ref_impl.robots.x_vendor_forward_kinematics: u = np.asarray(j.axis, ) / np.linalg.norm(j.axis)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.robots.x_vendor_forward_kinematics: u = np.asarray(j.axis, dtype=None) / np.linalg.norm(j.axis)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.singularities.x__atan_decimal: if abs(step) < Decimal(10) ** (-_DIGITS + 5):':
+        "equivalent: the double-double Θ'3* needs 32 digits; the series stopping one term earlier or later (at 10⁻³⁵ … 10⁻⁴⁷) changes none of them, and 1e-4 = 1E-4",
+    'ref_impl.singularities.x__atan_decimal: if abs(step) < Decimal(10) ** (-_DIGITS - 6):':
+        "equivalent: the double-double Θ'3* needs 32 digits; the series stopping one term earlier or later (at 10⁻³⁵ … 10⁻⁴⁷) changes none of them, and 1e-4 = 1E-4",
+    'ref_impl.singularities.x__atan_decimal: if abs(step) < Decimal(11) ** (-_DIGITS - 5):':
+        "equivalent: the double-double Θ'3* needs 32 digits; the series stopping one term earlier or later (at 10⁻³⁵ … 10⁻⁴⁷) changes none of them, and 1e-4 = 1E-4",
+    'ref_impl.singularities.x__atan_decimal: if abs(step) <= Decimal(10) ** (-_DIGITS - 5):':
+        "equivalent: the double-double Θ'3* needs 32 digits; the series stopping one term earlier or later (at 10⁻³⁵ … 10⁻⁴⁷) changes none of them, and 1e-4 = 1E-4",
+    'ref_impl.singularities.x__atan_decimal: while abs(z) > Decimal("1E-4"):':
+        "equivalent: the double-double Θ'3* needs 32 digits; the series stopping one term earlier or later (at 10⁻³⁵ … 10⁻⁴⁷) changes none of them, and 1e-4 = 1E-4",
+    'ref_impl.singularities.x__atan_decimal: while abs(z) >= Decimal("1e-4"):':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.singularities.x__shifts_within: shifted = angles[..., None] - 2 * np.pi * np.array([-1.0, 0.0, 1.0])':
+        'equivalent: the shifts −2π, 0, 2π are the same set with either sign',
+    'ref_impl.singularities.x_dimensionless_jacobian: J = np.asarray(J, )':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.singularities.x_dimensionless_jacobian: J = np.asarray(J, dtype=None)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.singularities.x_elbow_distance: t = (t + k * _PI_HI) - (lo + k * _PI_LO)                # k ∈ {−2 … 2}: k·π_hi is exact':
+        'equivalent in practice: for k = ±1 the mutant shifts t by 2kπ (sin unchanged) and the k = ±1 branch is already rounded to u·π absolute (the strict xfail in tests/test_mutants_singularities.py); for k = 0 nothing changes',
+    'ref_impl.singularities.x_elbow_distance: t = (t - k * _PI_HI) - (lo - k * _PI_LO)                # k ∈ {−2 … 2}: k·π_hi is exact':
+        'equivalent in practice: for k = ±1 lo moves by 2k·π_lo ≈ 2.4·10⁻¹⁶, below the rounding the k = ±1 branch already has (the strict xfail in tests/test_mutants_singularities.py); for k = 0 nothing changes',
+    'ref_impl.singularities.x_elbow_distance: t = np.asarray(theta3, ) - hi           # exact near the zero (Sterbenz)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.singularities.x_elbow_distance: t = np.asarray(theta3, dtype=None) - hi           # exact near the zero (Sterbenz)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.singularities.x_jacobian_rank: sv = np.linalg.svd(dimensionless_jacobian(robot, jacobian(robot, q)), compute_uv=None)':
+        'equivalent: compute_uv=None is falsy like False: numpy returns the singular values only',
+    'ref_impl.singularities.x_locus_reachability: dstar_in = np.where(np.isnan(dstar), None, _shifts_within(np.nan_to_num(dstar), lim[2, 0], lim[2, 1]))':
+        'equivalent: None and False are both falsy for the .any() that reads the array',
+    'ref_impl.singularities.x_locus_reachability: reach_any = dstar_in.any(axis=+1)':
+        'equivalent: on the 2-D arrays here axis=+1 is axis=-1',
+    'ref_impl.singularities.x_singular_theta3_double_star: if isinstance(theta2, (str, bytes)) or np.asarray(theta2).dtype.kind not in "XXfiuXX":':
+        "equivalent: the kinds f, i, u are still in the text, and no numpy dtype kind is 'X'",
+    'ref_impl.singularities.x_singular_theta3_double_star: if l3 > 1:':
+        'survives: for 0 < l₃ ≤ 1 mm the other, algebraically equal half-angle form is used; it loses accuracy only where √D ≈ l₃ ≤ 1 mm, a configuration no test builds',
+    'ref_impl.singularities.x_singular_theta3_double_star: if l3 >= 0:':
+        'equivalent: at l₃ = 0 the two half-angle forms (−l₃ ± √D)/(λ₄ + K) and (K − λ₄)/(−l₃ ∓ √D) are equal and neither numerator cancels',
+    'ref_impl.singularities.x_singular_theta3_double_star: root = np.sqrt(np.where(disc > 0, disc, np.nan))':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.singularities.x_singular_theta3_double_star: theta2 = np.asarray(theta2, )':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.singularities.x_singular_theta3_double_star: theta2 = np.asarray(theta2, dtype=None)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.singularities.x_theta3_double_star_discriminant: theta2 = np.asarray(theta2, )':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.singularities.x_theta3_double_star_discriminant: theta2 = np.asarray(theta2, dtype=None)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+}
 
 STATUS_DETECTED = {"killed", "timeout", "caught by type check"}
 #: Verdict prefixes: "equivalent: why" (no test can tell), "message: ..." (the mutant changes only the
@@ -423,9 +765,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "mutation.md")
     ap.add_argument("--max-children", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--keep", action="store_true", help="reuse the work directory and mutmut's cached results")
-    ap.add_argument("--skip-hand", action="store_true", help="skip the hand mutants (quicker, for development)")
+    ap.add_argument("--skip-hand", action="store_true",
+                    help="do not run the hand mutants (reuse an earlier run's in --workdir, if any)")
     ap.add_argument("--only", nargs="+", metavar="GLOB", help="mutate only these of SELECTION (development)")
-    ap.add_argument("--report-only", action="store_true", help="re-read the results in --workdir, run nothing")
+    ap.add_argument("--report-only", action="store_true", help="do not run mutmut: re-read its results in --workdir")
     args = ap.parse_args(argv)
     config = _config()
     _check_selection(config)
@@ -435,17 +778,30 @@ def main(argv: list[str] | None = None) -> int:
     work = args.workdir.resolve()
     files = test_selection(config)
     summary = Summary(tests=files)
+    timing = work / "timing.json"
     if not args.report_only:
         if work.exists() and not args.keep:
             shutil.rmtree(work)
         copy_tree(work)
         write_selection(work, files)
         summary.seconds_mutmut = run_mutmut(work, args.max_children)
+        timing.write_text(json.dumps({"mutmut": summary.seconds_mutmut}), encoding="utf-8")
+    elif timing.exists():
+        summary.seconds_mutmut = json.loads(timing.read_text(encoding="utf-8"))["mutmut"]
     summary.mutants = read_results(work)
-    if not (args.skip_hand or args.report_only):
+    saved = work / "hand-results.json"
+    if not args.skip_hand:
         start = time.monotonic()
         summary.hand = run_hand_mutants(work, config, files)
         summary.seconds_hand = time.monotonic() - start
+        saved.write_text(json.dumps({"seconds": summary.seconds_hand,
+                                     "results": [[hm.path, hm.old, hm.new, st] for hm, st in summary.hand]}),
+                         encoding="utf-8")
+    elif saved.exists():                                  # the hand mutants of an earlier run in this work dir
+        data = json.loads(saved.read_text(encoding="utf-8"))
+        by_edit = {(hm.path, hm.old, hm.new): hm for hm in HAND_MUTANTS}
+        summary.hand = [(by_edit[(p, o, n)], st) for p, o, n, st in data["results"] if (p, o, n) in by_edit]
+        summary.seconds_hand = data["seconds"]
     command = "nice python benchmarks/mutation.py" + (f" --max-children {args.max_children}")
     args.out.write_text(render(summary, command), encoding="utf-8")
     c = score(summary.mutants, summary.hand)

@@ -395,7 +395,7 @@ def test_theta3_guard_direction_from_the_side_and_from_joint_3_only():
     below = np.array([0.0, 0.3, star - 0.25 * DELTA, 0.0, 0.7, 0.0])
     out, _ = _guard(below)                                         # no history: stay on the side θ' is on
     assert out[2] == pytest.approx(star - DELTA, abs=4 * EPS)
-    out, _ = _guard(below, motion=np.array([0, 0, 0.0, 9.0, 0, 0]))   # joint 4's motion is not joint 3's
+    out, _ = _guard(below, motion=np.array([0, 0, 0.0, -9.0, 0, 0]))  # joint 4's motion is not joint 3's
     assert out[2] == pytest.approx(star - DELTA, abs=4 * EPS)
 
 

@@ -197,12 +197,14 @@ def test_a_tilted_base_keeps_the_dh_and_the_joint_map(rpy, rng):
     assert np.abs(np.asarray(robot.base)[:3, :3] - R).max() <= 4 * FK_ROT_ATOL
 
 
-def test_a_shifted_base_moves_only_the_base_frame(rng):
-    robot = _reproduces(_with_joint(IRB2400, 0, xyz=(0.2, 0.3, 0.1)), rng)
+@pytest.mark.parametrize("xyz", [(0.2, 0.3, 0.1), (-3.0, 0.3, 0.1)])
+def test_a_shifted_base_moves_only_the_base_frame(xyz, rng):
+    robot = _reproduces(_with_joint(IRB2400, 0, xyz=xyz), rng)
     original = rb.from_vendor_chain(IRB2400)
     assert all(abs(getattr(robot, k) - getattr(original, k)) <= fk_atol_mm(robot) for k in DH if k != "lambda1")
     assert robot.lambda1 == pytest.approx(original.lambda1 + 100.0, abs=fk_atol_mm(robot))
-    assert np.allclose(np.asarray(robot.base)[:3, 3], [200.0, 300.0, 0.0], rtol=0, atol=fk_atol_mm(robot))
+    assert robot.joint_signs == original.joint_signs
+    assert np.allclose(np.asarray(robot.base)[:3, 3], [xyz[0] * 1000, xyz[1] * 1000, 0.0], rtol=0, atol=fk_atol_mm(robot))
 
 
 def test_l1_zero_and_the_wrist_centre_on_axis_1(rng):

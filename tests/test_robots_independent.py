@@ -44,9 +44,10 @@ DH = ("l1", "l2", "l3", "lambda1", "lambda4", "lambda6")
 M_TO_MM = 1000.0
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture
 def catalogue() -> dict[str, ri.Robot]:
-    """rb.catalogue(), built when the tests run (not at import, so that mutation testing sees it)."""
+    """rb.catalogue(), built in each test (not at import, nor once per module: mutation testing
+    attributes the code a fixture runs to the first test that asked for it only)."""
     return rb.catalogue()
 
 
