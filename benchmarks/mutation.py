@@ -493,14 +493,32 @@ def _inside_raise(line: str, before: list[str]) -> bool:
     return False
 
 
+#: Validation helpers whose string arguments (the argument's name, its unit, what was expected) only
+#: enter the error message they raise.
+MESSAGE_HELPERS = ("require_robot", "_require_robot", "as_joint_array", "as_real_array", "_as_real_array", "_real",
+                   "_finite_real", "_check_positive", "_check_nonnegative", "_check_bool", "_check_pose",
+                   "check_poses", "poses_array", "check_rigid")
+_STRING = re.compile(r"""[rfbu]{0,2}"[^"]*"|[rfbu]{0,2}'[^']*'""")
+
+
+def _without_strings(line: str) -> str:
+    """The line with every string literal (f-strings included) and None replaced by S, and a trailing
+    S argument dropped, so that two lines differing only in a message's text compare equal."""
+    out = _STRING.sub("S", line)
+    out = re.sub(r"\bNone\b", "S", out)
+    return re.sub(r",\s*S?\s*\)", ")", out).strip()
+
+
 def message_text_only(diff: str) -> bool:
-    """The mutant only alters the text of a string in a `raise` (XX…XX around it, or its case)."""
+    """The mutant only alters what an error message says: a string (or f-string) inside a `raise`,
+    or a string argument of a validation helper (MESSAGE_HELPERS) that only enters its message."""
     removed, added, before = _changed_lines(diff)
-    if len(removed) != 1 or len(added) != 1:
+    if len(removed) != 1 or len(added) != 1 or removed[0] == added[0]:
         return False
     old, new = removed[0], added[0]
-    text_only = ("XX" in new and new.replace("XX", "") == old) or (new != old and new.lower() == old.lower())
-    return text_only and _inside_raise(old, before)
+    if _without_strings(old) != _without_strings(new):
+        return False
+    return _inside_raise(old, before) or any(re.search(rf"\b{h}\(", old) for h in MESSAGE_HELPERS)
 
 
 def verdict_of(m: "Mutant") -> str:
