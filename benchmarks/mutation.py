@@ -793,6 +793,9 @@ def main(argv: list[str] | None = None) -> int:
         SELECTION = tuple(args.only)
     work = args.workdir.resolve()
     files = test_selection(config)
+    if args.report_only and (work / "pyproject.toml").exists():     # the selection the run in `work` used
+        files = tomllib.loads((work / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["mutmut"][
+            "pytest_add_cli_args_test_selection"]
     summary = Summary(tests=files)
     timing = work / "timing.json"
     if not args.report_only:
