@@ -308,8 +308,8 @@ def render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, load,
               f"{goal2k:.2f}× on the regular LIN, {wrist_k:.2f}× on the wrist LIN — "
               f"**{verdict(max(goal2k, wrist_k) <= GOAL_GUARD_OVER_PLAIN)}**; whole calls {goal2:.2f}× and "
               f"{g_wr.seconds / p_wr.seconds:.2f}× — **{verdict(max(goal2, g_wr.seconds / p_wr.seconds) <= GOAL_GUARD_OVER_PLAIN)}** "
-              f"(a call adds about {one_call * 1e6:.0f} µs of Python validation and result building, whose timing "
-              "varies by ±25 % between runs on this machine); NumPy: {gn_reg.seconds / pn_reg.seconds:.2f}× (regular), "
+              f"(a call adds about {one_call * 1e6:.0f} µs of Python validation and result building, the noisier "
+              f"part on a shared machine); NumPy: {gn_reg.seconds / pn_reg.seconds:.2f}× (regular), "
               f"{by[('guarded', 'NumPy', 'wrist')].seconds / by[('plain', 'NumPy', 'wrist')].seconds:.2f}× (wrist).",
               f"- Guarded cheaper per via-point than DLS and SVD (compiled, kernel alone): DLS / guarded = "
               f"{dls.kernel / g_reg.kernel:.2f}, SVD / guarded = {svd.kernel / g_reg.kernel:.2f} on the regular "
