@@ -495,3 +495,97 @@ def test_joint_speed_check_names_exactly_the_via_points_over_the_limit():
     failed = ik.solve_trajectory(ROBOT, Q0, _far(), method="plain")
     none = ik.joint_speed_check(Q0, failed, dt, np.ones(6))
     assert math.isnan(none["max_ratio"]) and none["over_limit_via_points"] == [] and none["ok"]
+
+
+# -- option bounds at their edges -------------------------------------------------------------------
+
+def test_option_bounds_are_inclusive_where_documented_and_exclusive_elsewhere():
+    opts = ik.check_options(ROBOT, {"max_iter": ik.MAX_ITER_LIMIT, "damping": 0.0})
+    assert opts["max_iter"] == ik.MAX_ITER_LIMIT and opts["damping"] == 0.0
+    for bad in ({"max_iter": ik.MAX_ITER_LIMIT + 1}, {"max_iter": 0}, {"max_step": 0.0}, {"sv_rtol": 1.0},
+                {"sv_rtol": 1.5}, {"damping": -1e-300}):
+        with pytest.raises(ValueError, match=next(iter(bad))):
+            ik.check_options(ROBOT, bad)
+    with pytest.raises(TypeError, match="damping must be a real number"):
+        ik.check_options(ROBOT, {"damping": "0.1"})
+
+
+def _gear_ratio_for(delta: float, counts: int = 4096) -> float:
+    """A gear ratio whose Δθ'min = 2π/(counts·ratio) is exactly `delta` in float64 (searched ulp by ulp)."""
+    g = 2 * math.pi / (counts * delta)
+    for _ in range(64):
+        d = ri.minimal_increment(counts, g)
+        if d == delta:
+            return g
+        g = np.nextafter(g, math.inf if d > delta else -math.inf)
+    pytest.skip("no float64 gear ratio hits the bound exactly")
+
+
+def test_the_guard_increment_bounds_are_inclusive():
+    lo, hi = ri.tolerances.guard_increment_bounds(ROBOT)
+    for edge in (lo, hi):
+        g = _gear_ratio_for(edge)
+        assert ik.check_options(ROBOT, {"gear_ratio": g})["delta"] == edge
+    with pytest.raises(ValueError, match="outside"):
+        ik.check_options(ROBOT, {"gear_ratio": _gear_ratio_for(hi) * 0.999})
+
+
+# -- the wrist-centre distance bound: passes at 0.95 of its tolerance, fails at 1.5 ----------------------
+
+def _at_distance(robot: ri.Robot, D: float, phi: float = 0.3) -> np.ndarray:
+    """A flange pose (z6 = z0) whose wrist centre is D [mm] from the shoulder O1 (l1 = 0)."""
+    T = np.eye(4)
+    T[:3, 3] = [D * math.cos(phi), 0.0, robot.lambda1 + D * math.sin(phi) + robot.lambda6]
+    return T
+
+
+def test_wrist_centre_reachability_is_decided_at_its_tolerance():
+    robot = ri.Robot(l1=0.0, l2=600.0, l3=120.0, lambda1=475.0, lambda4=720.0, lambda6=85.0, name="l1_zero")
+    atol = ri.tolerances.WRIST_DISTANCE_REL * (600.0 + 120.0 + 475.0 + 720.0 + 85.0)
+    R = math.hypot(120.0, 720.0)
+    lo, hi = abs(600.0 - R), 600.0 + R
+    for D, inside in ((hi + 0.95 * atol, True), (hi + 1.5 * atol, False), (lo - 0.95 * atol, True),
+                      (lo - 1.5 * atol, False), ((lo + hi) / 2, True)):
+        ok, detail = ik.wrist_centre_reachable(robot, _at_distance(robot, D))
+        assert ok is inside, (D - hi, D - lo, atol, detail)
+        assert (detail == "") is inside
+
+
+# -- poses, rotations, errors: shapes and messages ------------------------------------------------------
+
+def test_poses_gate_names_the_expected_shape_and_the_bad_index():
+    P = np.broadcast_to(np.eye(4), (2, 3, 4, 4)).copy()
+    assert ik.check_poses("poses", P, 2).shape == (2, 3, 4, 4)
+    assert ik.poses_array("poses", P[0]).shape == (3, 4, 4)          # default: one batch axis
+    with pytest.raises(ValueError, match=r"poses must have shape \(m, n, 4, 4\) \[mm\], got \(3, 4, 4\)"):
+        ik.poses_array("poses", P[0], 2)
+    with pytest.raises(TypeError, match=r"poses must be a real array \(n, 4, 4\) \[mm\], got dtype"):
+        ik.poses_array("poses", np.full((1, 4, 4), "a"))
+    P[1, 2, 0, 0] = 2.0
+    with pytest.raises(ValueError, match=r"poses\[1, 2\] must be a rigid transform"):
+        ik.check_poses("poses", P, 2)
+
+
+def test_pose_error_and_rotation_exp_reject_wrong_shapes():
+    with pytest.raises(ValueError, match=r"T must have shape \(\.\.\., 4, 4\)"):
+        ik.pose_error(np.eye(3), np.eye(4))
+    with pytest.raises(ValueError, match=r"T_target must have shape"):
+        ik.pose_error(np.eye(4), np.eye(3))
+    with pytest.raises(ValueError, match=r"w must have shape \(\.\.\., 3\)"):
+        ik.rotation_exp(np.zeros(4))
+
+
+def test_a_singular_plain_step_reports_numpys_reason():
+    """θ'5 = 0 exactly: the plain solve meets an exactly singular ⁶J₆; the message carries LinAlgError's text."""
+    q = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+    target = _pose(q + np.array([0.0, 0.0, 0.0, 0.0, 0.01, 0.0]))
+    J = ri.jacobian(ROBOT, q)
+    try:
+        np.linalg.solve(J, np.ones(6))
+    except np.linalg.LinAlgError as exc:
+        reason = str(exc)
+    else:
+        pytest.skip("⁶J₆ at θ' = 0 is not exactly singular in float64 on this platform")
+    r = ik.solve_trajectory(ROBOT, q, target[None], method="plain")
+    assert not r.success and str(r.status[0]).lower().endswith("singular")
+    assert f"LinAlgError: {reason} (det" in r.message

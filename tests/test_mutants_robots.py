@@ -270,3 +270,179 @@ def test_the_joint_helper_builds_a_revolute_vendor_joint():
     j = rb._j([0.1, 0.2, 0.3], [0, 0, 1], -1.5, 2.5, rpy=[0.1, 0.0, 0.0])
     assert j == rb.VendorJoint((0.1, 0.2, 0.3), (0.1, 0.0, 0.0), (0, 0, 1), -1.5, 2.5, "revolute")
     assert rb._j((0, 0, 0), (1, 0, 0), -1, 1).rpy == (0.0, 0.0, 0.0)
+
+
+# -- classify: every finding's fields, on a chain perturbed within the bounds and on chains outside -----
+
+def _irb2400_geometry():
+    points, axes, flange = rb.chain_geometry(IRB2400)
+    limits = [(j.lower, j.upper) for j in IRB2400.joints]
+    return points.copy(), axes.copy(), flange, limits
+
+
+def _rotated(u, axis, angle):
+    """u turned by `angle` about the unit `axis` (Rodrigues)."""
+    k = np.asarray(axis, dtype=float)
+    return u * math.cos(angle) + np.cross(k, u) * math.sin(angle) + k * (k @ u) * (1 - math.cos(angle))
+
+
+def test_classify_reports_every_condition_with_its_measure_unit_bound_and_message():
+    """IRB 2400 at its zero, every condition bent to a fraction of its bound: each finding holds and
+    reports what it measured (independently recomputed here), and the residuals add the deviations."""
+    points, axes, flange, limits = _irb2400_geometry()
+    a3, a6 = 0.5 * rb.GEOMETRY_ATOL_RAD, 0.3 * rb.GEOMETRY_ATOL_RAD
+    axes[2] = _rotated(axes[2], (0.0, 0.0, 1.0), a3)              # J3 tilted in the base plane: J2∥J3, J3⊥J4 bend
+    axes[5] = _rotated(axes[5], (0.0, 0.0, 1.0), a6)              # J6 tilted towards y: J5⊥J6 bends
+    axes[3] *= 2.5                                                 # axis lengths are directions only
+    d45, lateral = 0.4 * rb.GEOMETRY_ATOL, 0.2 * rb.GEOMETRY_ATOL
+    points[4, 2] += d45                                            # axis 5 passes d45 above axis 4
+    points[3:, 1] += lateral                                       # the wrist beside the J1–J2 plane
+    fit = rb.classify("bent", points, axes, flange, limits, source="here")
+    assert fit.name == "bent" and fit.in_family and fit.robot.source == "here"
+    assert [f.condition for f in fit.findings] == list(rb.Condition)
+    assert [f.unit for f in fit.findings] == ["revolute joints", "mimic joints"] + ["deg"] * 5 + ["mm"] * 4
+    assert [f.bound for f in fit.findings] == [0.0, 0.0] + [rb.GEOMETRY_ATOL_RAD] * 5 + [rb.GEOMETRY_ATOL] * 4
+    assert all(f.ok for f in fit.findings)
+    six, free, p12, p23, p34, p45, p56, meet, through, side, nondeg = fit.findings
+    assert (six.measured, six.deviation, six.message) == (6.0, 0.0, "six revolute joints")
+    assert (free.measured, free.deviation, free.message) == (0.0, 0.0, "every joint angle free")
+    # angles: J1⊥J2 and J4⊥J5 exact; J2∥J3 and J3⊥J4 off by a3; J5⊥J6 off by a6
+    for f, deg, dev, text in ((p12, 90.0, 0.0, "axes 1 and 2 are perpendicular"),
+                              (p23, math.degrees(a3), a3, "axes 2 and 3 are parallel"),
+                              (p34, 90.0 - math.degrees(a3), a3, "axes 3 and 4 are perpendicular"),
+                              (p45, 90.0, 0.0, "axes 4 and 5 are perpendicular"),
+                              (p56, 90.0 - math.degrees(a6), a6, "axes 5 and 6 are perpendicular")):
+        assert f.measured == pytest.approx(deg, rel=0, abs=1e-12) and f.deviation == pytest.approx(dev, rel=1e-6, abs=1e-15)
+        assert f.message == f"{text}: they make {f.measured:.6g}°"
+    # distances: axis 6 tilted by a6 about the point 85 mm beyond the wrist centre misses it by 85·sin a6
+    d6 = 85.0 * math.sin(a6)
+    for f, d, text in ((meet, d45, "wrist axes 4 and 5 meet ({:.3g} mm apart)"),
+                       (through, d6, "wrist axis 6 passes through the wrist centre ({:.3g} mm)"),
+                       (side, lateral, "no lateral offset ({:.3g} mm between the J1–J2 plane and the wrist centre)")):
+        assert f.measured == f.deviation == pytest.approx(d, rel=1e-6)
+        assert f.message == text.format(f.measured)
+    R = math.hypot(fit.robot.l3, fit.robot.lambda4)
+    assert (nondeg.measured, nondeg.deviation, nondeg.message) == (
+        pytest.approx(min(705.0, R), rel=1e-9), 0.0, "l2 and √(l3² + λ4²) nonzero")
+    assert fit.residual_mm == pytest.approx(d45 + d6 + lateral, rel=1e-6)
+    assert fit.residual_rad == pytest.approx(a3 + a3 + a6, rel=1e-6)
+    original = rb.from_vendor_chain(IRB2400)
+    assert all(abs(getattr(fit.robot, k) - getattr(original, k)) <= 2 * rb.GEOMETRY_ATOL for k in DH)
+    assert rb.classify("plain", *_irb2400_geometry()).robot.source == ""      # the default source
+
+
+def test_classify_measures_the_shorter_of_l2_and_the_wrist_offset():
+    """A wrist centre 50 mm from joint 4's foot: √(l3² + λ4²) = √(135² + 50²) < l2 is what is measured."""
+    chain = _with_joint(_with_joint(IRB2400, 3, xyz=(0.0, 0.0, 0.135)), 4, xyz=(0.05, 0.0, 0.0))
+    fit = rb.classify_vendor_chain(chain)
+    nondeg = fit.findings[-1]
+    assert fit.in_family and nondeg.condition is rb.Condition.NON_DEGENERATE
+    assert nondeg.measured == pytest.approx(math.hypot(135.0, 50.0), rel=1e-12)
+    assert (fit.robot.l3, fit.robot.lambda4) == pytest.approx((135.0, 50.0), rel=1e-12)
+
+
+@pytest.mark.parametrize("changes, message", [
+    ({2: {"xyz": (0.0, 0.0, 0.0)}}, "det ⁶J₆ ≡ 0: axes 2 and 3 coincide (l2 = 0)"),
+    ({3: {"xyz": (0.0, 0.0, 0.0)}, 4: {"xyz": (0.0, 0.0, 0.0)}, 5: {"xyz": (0.0, 0.0, 0.0)}},
+     "det ⁶J₆ ≡ 0: the wrist centre lies on axis 3 (l3 = λ4 = 0)"),
+])
+def test_a_degenerate_arm_is_reported_and_gets_no_robot(changes, message):
+    chain = IRB2400
+    for i, c in changes.items():
+        chain = _with_joint(chain, i, **c)
+    fit = rb.classify_vendor_chain(chain)
+    last = fit.findings[-1]
+    assert fit.name == "abb_irb2400" and fit.robot is None and not fit.in_family
+    assert (last.condition, last.ok, last.unit, last.deviation, last.bound) == (
+        rb.Condition.NON_DEGENERATE, False, "mm", 0.0, rb.GEOMETRY_ATOL)
+    assert last.measured <= rb.GEOMETRY_ATOL and fit.reasons == (message,)
+
+
+def test_a_failed_condition_returns_the_chain_name_and_no_robot():
+    fit = rb.classify_vendor_chain(_with_joint(IRB2400, 4, xyz=(0.497, 0.0, 0.02)))
+    assert fit.name == "abb_irb2400" and fit.robot is None
+    meet = fit.findings[7]
+    assert (meet.condition, meet.ok, meet.unit, meet.bound) == (rb.Condition.WRIST_AXES_MEET, False, "mm", rb.GEOMETRY_ATOL)
+    assert meet.measured == meet.deviation == pytest.approx(20.0, rel=1e-12)
+    assert fit.reasons == ("wrist axes 4 and 5 do not meet: they pass 20.0 mm apart",
+                           "wrist axis 6 misses the wrist centre by 20.0 mm")
+    bent = rb.classify_vendor_chain(_with_joint(IRB2400, 2, axis=(0.0, 0.8, 0.6)))
+    par = bent.findings[3]
+    assert par.condition is rb.Condition.J2_PAR_J3 and not par.ok
+    assert par.measured == pytest.approx(math.degrees(math.atan2(0.6, 0.8)), rel=1e-12)
+    assert par.message == f"axes 2 and 3 are not parallel: they make {par.measured:.6g}°"
+    prismatic = rb.classify_vendor_chain(_with_joint(IRB2400, 0, kind="prismatic"))
+    assert prismatic.name == "abb_irb2400" and prismatic.robot is None and len(prismatic.findings) == 2
+
+
+def test_joint_findings_count_kinds_and_name_every_odd_or_coupled_joint():
+    kinds = ("revolute", "prismatic", "revolute", "revolute", "fixed", "revolute", "revolute")
+    six, free = rb._joint_findings(7, kinds, (None, None, "j2", None, None, "j1", None), list("abcdefg"))
+    assert (six.condition, six.ok, six.measured, six.unit, six.deviation, six.bound) == (
+        rb.Condition.SIX_REVOLUTE, False, 5.0, "revolute joints", 0.0, 0.0)
+    assert six.message == ("7 moving joints between base and tip (5 revolute, 1 prismatic, 1 fixed); joint 2 (b) is "
+                           "prismatic; joint 5 (e) is fixed: the paper's family has six revolute joints")
+    assert (free.condition, free.ok, free.measured, free.unit, free.deviation, free.bound) == (
+        rb.Condition.INDEPENDENT, False, 2.0, "mimic joints", 0.0, 0.0)
+    assert free.message == ("joint 3 (c) mimics 'j2'; joint 6 (f) mimics 'j1': a coupled angle, not a free axis; "
+                            "the family has six independent joints")
+    six, free = rb._joint_findings(6, ("revolute",) * 5 + ("prismatic",), (None,) * 6, None)
+    assert (six.ok, six.measured) == (False, 5.0)
+    assert six.message == "joint 6 is prismatic: the paper's family has six revolute joints"
+    assert (free.ok, free.measured, free.message) == (True, 0.0, "every joint angle free")
+
+
+def test_message_lengths_have_a_tenth_of_a_millimetre_from_one_millimetre_on():
+    assert [rb._mm(x) for x in (1.0, 1.234, -40.0, 0.0123, 0.999)] == [
+        "1.0 mm", "1.2 mm", "40.0 mm", "0.0123 mm", "0.999 mm"]
+
+
+def test_closest_points_of_parallel_lines_are_the_first_point_and_its_foot():
+    """Within PARALLEL_RAD of parallel (here 0.5·10⁻⁹ rad) the first point and its foot on the second line."""
+    p1, p2 = np.array([1.0, 2.0, 3.0]), np.array([0.0, -4.0, 1.0])
+    u1 = np.array([1.0, 0.0, 0.0])
+    u2 = _rotated(u1, (0.0, 0.0, 1.0), 0.5 * rb.PARALLEL_RAD)
+    a, b = rb._closest_points(p1, u1, p2, u2)
+    assert a is p1 and np.allclose(b, p2 + ((p1 - p2) @ u2) * u2, rtol=0, atol=1e-15)
+    assert np.linalg.norm(np.cross(b - p2, u2)) <= 1e-14 and abs((p1 - b) @ u2) <= 1e-14
+    # just above the threshold the common normal is computed (s, t finite)
+    u3 = _rotated(u1, (0.0, 0.0, 1.0), 4 * rb.PARALLEL_RAD)
+    a, b = rb._closest_points(p1, u1, p2, u3)
+    assert a is not p1 and np.all(np.isfinite(a))
+
+
+def test_the_wrist_centre_and_joint_2_on_axis_1_take_z1_along_axis_2():
+    """l1 = 0 and the forearm folded back onto axis 1 at the zero: x0 is then chosen so that
+    z1 = −y0 is axis 2 itself (joint 2 keeps its sign)."""
+    chain = _with_joint(_with_joint(_with_joint(IRB2400, 1, xyz=(0.0, 0.0, 0.615)), 3, xyz=(-0.135, 0.0, 0.135)),
+                        4, xyz=(0.0, 0.0, 0.0))
+    chain = _with_joint(chain, 3, axis=(0, 0, 1), xyz=(0.0, 0.0, 0.135))
+    fit = rb.classify_vendor_chain(chain)
+    if not fit.in_family:
+        pytest.fail(f"construction left the family: {fit.reasons}")
+    robot = fit.robot
+    base = np.asarray(robot.base)
+    u2 = np.array([0.0, 1.0, 0.0])
+    assert np.allclose(base[:3, 0], np.cross(-u2, base[:3, 2]), rtol=0, atol=4 * FK_ROT_ATOL)
+    assert robot.joint_signs[1] == 1.0 and robot.l1 == pytest.approx(0.0, abs=fk_atol_mm(robot))
+
+
+@pytest.mark.parametrize("which", range(4))
+def test_classify_refuses_each_wrong_shape_and_each_non_finite_input(which):
+    args = list(_irb2400_geometry())                       # points, axes, flange, limits
+    names = ("points", "axes", "flange", "limits")
+    wrong = list(args)
+    wrong[which] = np.asarray(args[which])[:-1]
+    with pytest.raises(ValueError, match=r"classify: points and axes must be \(n, 3\), flange \(4, 4\), limits"):
+        rb.classify("x", *wrong)
+    bad = [np.array(a, dtype=float) for a in args]
+    bad[which][0, 0] = math.nan
+    with pytest.raises(ValueError, match=f"classify: {names[which]} must be finite"):
+        rb.classify("x", *bad)
+
+
+def test_classify_refuses_an_axis_of_zero_length():
+    points, axes, flange, limits = _irb2400_geometry()
+    axes[3] = 0.0
+    with pytest.raises(ValueError, match="classify: axis of joint 4 has zero length"):
+        rb.classify("x", points, axes, flange, limits)

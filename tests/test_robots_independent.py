@@ -272,3 +272,71 @@ def test_catalogue_joint_map_is_the_opw_map_in_the_papers_frames(e, catalogue):
     diff = np.angle(np.exp(1j * (c[:5] - np.radians(C_DEG))))
     tol = root_atol_rad() + angle_print_rounding(robot.name, e)
     assert np.abs(diff).max() <= tol, f"offsets: worst/tol = {np.abs(diff).max() / tol:.3g}"
+
+
+# --- ref_impl's OPW code against the transcription above, off the family (b ≠ 0) too -------------------
+
+def _params(e: dict, **changes) -> rb.OpwParameters:
+    g = e["geometric_parameters"] | changes
+    return rb.OpwParameters(*(g[k] for k in ("a1", "a2", "b", "c1", "c2", "c3", "c4")),
+                            offsets=tuple(_angle(x) for x in e["joint_offsets"]),
+                            sign_corrections=tuple(float(s) for s in e["joint_sign_corrections"]),
+                            name=e["robot"], source=e["source"]["path"])
+
+
+@pytest.mark.parametrize("b", [0.0, 0.05])
+def test_opw_forward_kinematics_is_the_transcribed_closed_form_in_any_batch_shape(b, rng):
+    """rb.opw_forward_kinematics against opw_forward above (written from the OPW paper separately),
+    with a lateral offset b too, and with two batch dimensions."""
+    e = ENTRIES[0]
+    params = _params(e, b=b)
+    q = rng.uniform(-math.pi, math.pi, size=(4, 5, 6))
+    T = rb.opw_forward_kinematics(params, q)
+    T_ref = opw_forward(e | {"geometric_parameters": e["geometric_parameters"] | {"b": b}}, q.reshape(-1, 6))
+    reach = 1000.0 * sum(abs(v) for v in params.__dict__.values() if isinstance(v, float))
+    assert T.shape == (4, 5, 4, 4)
+    err = np.abs(T.reshape(-1, 4, 4) - T_ref)
+    assert err[:, :3, 3].max() <= 48 * np.finfo(float).eps * reach and err[:, :3, :3].max() <= FK_ROT_ATOL
+    assert np.array_equal(T[..., 3, :], np.broadcast_to([0.0, 0.0, 0.0, 1.0], (4, 5, 4)))
+    # b moves the wrist centre sideways: at the OPW zero by b along y
+    if b:
+        zero = rb.opw_forward_kinematics(params, np.asarray(params.sign_corrections) * np.asarray(params.offsets))
+        assert zero[1, 3] == pytest.approx(b * M_TO_MM, abs=1e-9)
+
+
+def test_opw_vendor_chain_carries_limits_source_and_unit_axes_without_negative_zeros():
+    e = next(x for x in ENTRIES if -1 in x["joint_sign_corrections"])
+    params = _params(e)
+    limits = np.array([(-2.0 - i / 10, 1.5 + i / 10) for i in range(6)])
+    chain = rb.opw_vendor_chain(params, limits)
+    assert [(j.lower, j.upper) for j in chain.joints] == [tuple(row) for row in limits]
+    assert [(j.lower, j.upper) for j in rb.opw_vendor_chain(params).joints] == [(-math.pi, math.pi)] * 6
+    assert chain.name == params.name and chain.source == params.source
+    assert chain.note == "OPW parameters; tip = the OPW flange"
+    for j, s in zip(chain.joints, params.sign_corrections):
+        assert np.linalg.norm(j.axis) == 1.0 and abs(sum(j.axis)) == 1.0, j.axis       # ±x, ±y or ±z
+        assert all(math.copysign(1.0, x) > 0 for x in (*j.axis, *j.rpy) if x == 0.0), j
+    with pytest.raises(ValueError, match=r"limits must have shape \(6, 2\)"):
+        rb.opw_vendor_chain(params, limits[:5])
+
+
+def test_robot_from_opw_maps_given_limits_name_and_source(rng):
+    """θ' limits are the images of the q limits under θ' = sign·q + offset; name and source kept."""
+    e = next(x for x in ENTRIES if -1 in x["joint_sign_corrections"] and any(_angle(o) for o in x["joint_offsets"]))
+    params = _params(e)
+    limits = np.sort(rng.uniform(-3.0, 3.0, size=(6, 2)), axis=1)
+    robot = rb.robot_from_opw(params, limits)
+    assert robot.name == params.name and robot.source == params.source
+    image = np.sort(np.stack([rb.theta_from_vendor(robot, limits[:, 0]), rb.theta_from_vendor(robot, limits[:, 1])]), 0)
+    assert np.array_equal(np.asarray(robot.limits), image.T)
+    default = rb.robot_from_opw(params)
+    turn = np.sort(np.stack([rb.theta_from_vendor(default, np.full(6, -math.pi)),
+                             rb.theta_from_vendor(default, np.full(6, math.pi))]), 0)
+    assert np.array_equal(np.asarray(default.limits), turn.T)
+
+
+def test_opw_parameters_reject_offsets_that_are_not_numbers():
+    g = ENTRIES[0]["geometric_parameters"]
+    for key in ("offsets", "sign_corrections"):
+        with pytest.raises(ValueError, match=f"{key} must be 6 numbers"):
+            rb.OpwParameters(*(g[k] for k in ("a1", "a2", "b", "c1", "c2", "c3", "c4")), **{key: ("x",) * 6})
