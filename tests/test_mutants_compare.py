@@ -285,3 +285,25 @@ def test_the_must_be_full_rank_count_on_a_dense_grid(pin_sets):
     full = ((np.abs(det41) - d41) / robot.reach_mm ** 3) / sv[:, 0] ** 5 > 2 * RANK_RTOL * sv[:, 0]
     assert 0 < full.sum() < len(full)
     assert rec.near.rank_full_checked == int(full.sum()) and rec.near.rank_full_ok
+
+
+def test_a_wrong_fk_stops_the_comparison_before_the_jacobian(pin_sets):
+    """FK off by 1 mm: the record fails on FK alone; the Jacobian (right, and present) is not compared."""
+    robot, p, sets = pin_sets
+    s = sets["random"]
+
+    def fk(q, f=p.fk):
+        T = np.array(f(q), copy=True)
+        T[:, 0, 3] += 1.0
+        return T
+    rec = compare.compare(robot, dataclasses.replace(p, fk=fk), s)
+    assert not rec.fk_ok and not rec.jacobian_compared and rec.failures() == ["fk"]
+
+
+def test_near_singular_checks_add_to_the_jacobian_and_det_checks():
+    """A record with near-singular statistics still fails on its Jacobian entries or its determinant."""
+    for field, check in (("lin_max_mm", "jacobian"), ("det_lu_ratio_max", "det")):
+        rec = _record(near=_near(), **{field: _above(1.0)})
+        names = [n for n, _ in rec.checks()]
+        assert names[:1] == ["fk"] and check in names and "slope41" in names
+        assert not rec.ok and rec.failures() == [check]

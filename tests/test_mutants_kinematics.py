@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import ref_impl as ri
-from ref_impl.tolerances import EPS, FK_ROT_ATOL, fk_atol_mm, jacobian_atol
+from ref_impl.tolerances import EPS, FK_ROT_ATOL, RIGID_ATOL, fk_atol_mm, jacobian_atol
 
 
 def _rot_z(t):
@@ -111,3 +111,18 @@ def test_gripper_to_flange_differentials_names_its_units():
     assert np.allclose(d6, [1.0 - 150 * 0.02, 2.0 + 150 * 0.01, 3.0, 0.01, 0.02, 0.03], rtol=0, atol=8 * EPS * 150)
     with pytest.raises(ValueError, match=r"^d7 must have shape \(\.\.\., 6\) \[mm, mm, mm, rad, rad, rad\], got \(5,\)$"):
         ri.gripper_to_flange_differentials(r, np.zeros(5))
+
+
+def test_dh_transform_names_the_first_entry_whose_cos_and_sin_are_not_of_one_angle():
+    """cos² + sin² off by 4·RIGID_ATOL at index (1, 2): refused, naming it; at 0.5·RIGID_ATOL accepted."""
+    ca = np.full((2, 3), 0.6)
+    sa = np.full((2, 3), 0.8)
+    ok = ca.copy()
+    ok[1, 2] = math.sqrt(1 - 0.64 + 0.5 * RIGID_ATOL)
+    assert ri.dh_transform(0.1, 2.0, 3.0, ok, sa).shape == (2, 3, 4, 4)
+    ca[1, 2] = math.sqrt(1 - 0.64 + 4 * RIGID_ATOL)
+    with pytest.raises(ValueError, match=r"cos_alpha and sin_alpha must be .* at index \(1, 2\)"):
+        ri.dh_transform(0.1, 2.0, 3.0, ca, sa)
+    with pytest.raises(ValueError, match=r"theta, d, a, cos_alpha, sin_alpha must broadcast together, got "
+                                         r"theta \(2,\), d \(3,\), a \(\), cos_alpha \(\), sin_alpha \(\)"):
+        ri.dh_transform(np.zeros(2), np.zeros(3), 1.0, 1.0, 0.0)

@@ -411,12 +411,13 @@ def test_closest_points_of_parallel_lines_are_the_first_point_and_its_foot():
     assert a is not p1 and np.all(np.isfinite(a))
 
 
-def test_the_wrist_centre_and_joint_2_on_axis_1_take_z1_along_axis_2():
+@pytest.mark.parametrize("axis3", [(0, 1, 0), (0, -1, 0)])
+def test_the_wrist_centre_and_joint_2_on_axis_1_take_z1_along_axis_2(axis3):
     """l1 = 0 and the forearm folded back onto axis 1 at the zero: x0 is then chosen so that
-    z1 = −y0 is axis 2 itself (joint 2 keeps its sign)."""
+    z1 = −y0 is axis 2 itself (joint 2 keeps its sign), whichever way axis 3 points."""
     chain = _with_joint(_with_joint(_with_joint(IRB2400, 1, xyz=(0.0, 0.0, 0.615)), 3, xyz=(-0.135, 0.0, 0.135)),
                         4, xyz=(0.0, 0.0, 0.0))
-    chain = _with_joint(chain, 3, axis=(0, 0, 1), xyz=(0.0, 0.0, 0.135))
+    chain = _with_joint(_with_joint(chain, 3, axis=(0, 0, 1), xyz=(0.0, 0.0, 0.135)), 2, axis=axis3)
     fit = rb.classify_vendor_chain(chain)
     if not fit.in_family:
         pytest.fail(f"construction left the family: {fit.reasons}")
@@ -446,3 +447,12 @@ def test_classify_refuses_an_axis_of_zero_length():
     axes[3] = 0.0
     with pytest.raises(ValueError, match="classify: axis of joint 4 has zero length"):
         rb.classify("x", points, axes, flange, limits)
+
+
+def test_a_reversed_axis_5_turned_at_the_zero_keeps_the_turn_as_the_offset(rng):
+    """Axis 5 along −y, the wrist turned 0.3 rad about the forearm at the vendor zero: z4 = +u5
+    (u5·y3 = cos 0.3 > 0), so θ'4's offset is the turn itself, not the turn ± π."""
+    chain = _with_joint(IRB2400, 4, axis=(0, -1, 0), rpy=(0.3, 0.0, 0.0))
+    robot = _reproduces(chain, rng)
+    assert robot.joint_signs[4] == -rb.from_vendor_chain(IRB2400).joint_signs[4]
+    assert abs(robot.joint_offsets[3]) == pytest.approx(0.3, abs=1e-12)

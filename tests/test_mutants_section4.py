@@ -103,3 +103,26 @@ def test_the_notes_say_inside_when_the_loci_are_inside_the_range():
     claims = {c.key: c for c in section4.section4_claims(just_outside)}
     assert claims["theta3_dstar_2"].note == "outside the θ'3 range, as printed"
     assert star > 1.0
+
+
+def test_claim_ids_are_the_key_or_key_at_the_configuration_checked():
+    """A key checked once has its key as id; a key checked twice has key@variant, the variant naming
+    the configuration: fig6/figs (the paper's figures) or worst (over all configurations)."""
+    result = section4.build_section4(ri.IRB1400)
+    assert result.robot == ri.IRB1400.name
+    keys = [c.key for c in result.claims]
+    for c in result.claims:
+        if keys.count(c.key) == 1:
+            assert c.id == c.key, c
+        else:
+            key, _, variant = c.id.partition("@")
+            assert key == c.key and variant, c
+    by_id = result.by_id()
+    assert {i for i in by_id if "@" in i} == {"gripper_bound_theta3@fig6", "gripper_bound_theta3@worst",
+                                             "gripper_bound_sum@figs", "gripper_bound_sum@worst"}
+    # the sums are the sums of the displacements they name
+    fig_sum = by_id["gripper_bound_theta5"].value + by_id["gripper_bound_theta3@fig6"].value
+    worst_sum = by_id["gripper_bound_theta5"].value + by_id["gripper_bound_theta3@worst"].value
+    assert by_id["gripper_bound_sum@figs"].value == pytest.approx(fig_sum, rel=4 * ri.tolerances.EPS)
+    assert by_id["gripper_bound_sum@worst"].value == pytest.approx(worst_sum, rel=4 * ri.tolerances.EPS)
+    assert section4._as_bound("gripper_bound_sum", 0.0, "n").id == "gripper_bound_sum"

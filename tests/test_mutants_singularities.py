@@ -361,3 +361,21 @@ def test_singular_distances_keep_every_batch_dimension(rng):
     q = rng.uniform(-1, 1, size=(2, 3, 6))
     d = ri.singular_distances(ri.IRB1400, q)
     assert d.shape == (2, 3, 3) and np.array_equal(d[1, 2], ri.singular_distances(ri.IRB1400, q[1, 2]))
+
+
+def test_the_wrist_zeros_of_a_range_below_zero():
+    """θ'5 limited to [−4, −0.5] rad: the one zero of S5 inside is −π (k = −1)."""
+    lim = list(ri.IRB1400.limits)
+    lim[4] = (-4.0, -0.5)
+    robot = ri.Robot(**{**{k: getattr(ri.IRB1400, k) for k in ("l1", "l2", "l3", "lambda1", "lambda4", "lambda6")},
+                        "limits": tuple(lim), "name": "theta5_negative"})
+    wrist = ri.locus_reachability(robot)["wrist"]
+    assert wrist["reachable"] and np.array_equal(np.asarray(wrist["theta5"]), [-math.pi])
+
+
+def test_solve_sinusoid_at_unit_amplitude_and_without_one():
+    """A cos θ + B sin θ = C with √(A² + B²) = 1 has its two roots; with A = B = 0 none (not a division by 0)."""
+    roots = sorted(sg._solve_sinusoid(0.6, 0.8, 0.0, -math.pi, math.pi))
+    psi = math.atan2(0.8, 0.6)
+    assert roots == pytest.approx(sorted([psi - math.pi / 2, psi + math.pi / 2]), abs=4 * EPS)
+    assert sg._solve_sinusoid(0.0, 0.0, 0.0, -math.pi, math.pi) == []
