@@ -133,18 +133,34 @@ def theta3_star_dd(robot: Robot) -> tuple[float, float]:
 
 #: π as a sum of two doubles.
 _PI_HI, _PI_LO = math.pi, 1.2246467991473532e-16
+#: fl(π) = _PI_A + _PI_B exactly, _PI_A its leading 26 bits: k·_PI_A and k·_PI_B are exact for |k| < 2²⁶.
+_PI_A = float.fromhex("0x1.921fb4p+1")
+_PI_B = _PI_HI - _PI_A
+
+
+def _two_sum(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(s, e) with s = fl(a + b) and s + e = a + b exactly (Knuth's TwoSum)."""
+    s = a + b
+    bb = s - a
+    return s, (a - (s - bb)) + (b - bb)
 
 
 def elbow_distance(robot: Robot, theta3: Any) -> np.ndarray:
     """(λ₄C₃ − l₃S₃)/R = −sin(θ'₃ − Z), Z = atan2(λ₄, l₃), evaluated from the nearest zero Z + kπ
     held in double-double, so accurate to a few u relative at every distance [dimensionless].
-    theta3 : real array (any shape) [rad]."""
+    theta3 : real array (any shape) [rad].
+
+    The zero Z + kπ = hi + lo + k(π_a + π_b + π_lo) with π_a + π_b = fl(π) split so that k·π_a and
+    k·π_b are exact (|k| < 2²⁶), summed by TwoSum into zh + zl; θ'₃ − zh is then exact next to
+    the zero (Sterbenz) whichever zero it is, and (θ'₃ − zh) − zl rounds once, relative."""
     require_robot(robot, "elbow_distance (4.1)")
     theta3 = as_real_array(theta3, "theta3", "rad")
     hi, lo = _decimal_to_dd(_elbow_zeros_decimal(robot)[0])
-    t = theta3 - hi           # exact near the zero (Sterbenz)
-    k = np.round(t / _PI_HI)
-    t = (t - k * _PI_HI) - (lo + k * _PI_LO)                # k ∈ {−2 … 2}: k·π_hi is exact
+    k = np.round((theta3 - hi) / _PI_HI)                   # the nearest zero Z + kπ
+    s1, e1 = _two_sum(np.asarray(hi), k * _PI_A)             # k·π_a exact: π_a has 26 bits
+    zh, e2 = _two_sum(s1, k * _PI_B)                         # k·π_b exact: π_b has 26 bits
+    zl = (e1 + e2) + (lo + k * _PI_LO)                        # |zl| ≲ u·|zh|: its rounding is u²
+    t = (theta3 - zh) - zl
     return -np.where(np.mod(k, 2) == 0, 1.0, -1.0) * np.sin(t)
 
 

@@ -82,14 +82,11 @@ def test_elbow_distance_is_accurate_at_every_distance_from_its_zero(name):
     assert np.all(np.abs(ri.elbow_distance(robot, far) - exact) <= 4 * EPS * math.pi)
 
 
-@pytest.mark.xfail(strict=True, reason="elbow_distance: θ'₃ − hi is not exact when θ'₃ is near Z ∓ π (opposite "
-                                       "sign to Z), so next to the other zero the error is ≈ u·π absolute, not a few "
-                                       "u relative as documented; (θ'₃ − kπ_hi) − hi would be exact (Sterbenz)")
-@pytest.mark.parametrize("name", ["irb1400", "l3_negative", "lambda4_negative"])
-def test_elbow_distance_is_accurate_beside_the_other_zero(name):
-    robot = ARMS[name]
-    k = -1 if _mp_zero(robot) > 0 else 1
-    assert _elbow_distance_error(robot, k).max() <= 4 * EPS
+@pytest.mark.parametrize("name", list(ARMS))
+@pytest.mark.parametrize("k", [-2, -1, 1, 2])
+def test_elbow_distance_is_accurate_beside_every_other_zero(name, k):
+    """Beside Z + kπ (Θ'₃* ∓ π for the printed branch, and the zeros a turn away) as beside Z itself."""
+    assert _elbow_distance_error(ARMS[name], k).max() <= 4 * EPS
 
 
 def _star_is_z(robot: ri.Robot) -> bool:
@@ -126,9 +123,6 @@ def test_jacobian_det_is_accurate_to_a_few_u_beside_theta3_star(name, rng):
     assert np.all(np.abs(det[:10] - exact[:10]) <= 16 * EPS * np.abs(exact[:10]))
 
 
-@pytest.mark.xfail(strict=True, reason="jacobian_det beside the printed Θ'3* when Θ'3* = Z ∓ π (l3 < 0 or λ4 < 0, "
-                                       "e.g. the KR 16-2): elbow_distance's θ'3 − hi is rounded there (see above), "
-                                       "so only jacobian_det_atol (absolute) holds, not a few u relative")
 @pytest.mark.parametrize("name", [n for n, r in ARMS.items() if not _star_is_z(r) and r.lambda4 != 0])
 def test_jacobian_det_is_accurate_beside_theta3_star_when_it_is_z_minus_pi(name, rng):
     q, det, exact = _det_near_loci(ARMS[name], rng)
