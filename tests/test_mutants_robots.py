@@ -456,3 +456,20 @@ def test_a_reversed_axis_5_turned_at_the_zero_keeps_the_turn_as_the_offset(rng):
     robot = _reproduces(chain, rng)
     assert robot.joint_signs[4] == -rb.from_vendor_chain(IRB2400).joint_signs[4]
     assert abs(robot.joint_offsets[3]) == pytest.approx(0.3, abs=1e-12)
+
+
+@pytest.mark.parametrize("changes, sign_index, offset", [
+    ({4: {"axis": (0, 0, 1)}}, 4, (3, -math.pi / 2)),                       # u5·y3 = 0: z4 = +u5
+    ({5: {"axis": (0, 0, 1), "xyz": (0.0, 0.0, 0.0)}}, 5, None),             # u6·z3 = 0: z6 = +u6
+    ({3: {"xyz": (0.0, 0.0, 0.135)}, 4: {"xyz": (0.0, 0.0, 0.0)}}, 3, None),  # λ4 = 0: z3 = +u4
+])
+def test_at_a_tie_the_files_axis_direction_is_kept(changes, sign_index, offset, rng):
+    """Where the sign test of an axis is exactly 0 (wrist turned 90° at the zero, tool axis across the
+    forearm, λ4 = 0), either direction would describe the chain; the file's own direction is taken."""
+    chain = IRB2400
+    for i, c in changes.items():
+        chain = _with_joint(chain, i, **c)
+    robot = _reproduces(chain, rng)
+    assert robot.joint_signs[sign_index] == 1.0, robot.joint_signs
+    if offset is not None:
+        assert robot.joint_offsets[offset[0]] == pytest.approx(offset[1], abs=1e-12)
