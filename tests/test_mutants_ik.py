@@ -589,3 +589,24 @@ def test_a_singular_plain_step_reports_numpys_reason():
     r = ik.solve_trajectory(ROBOT, q, target[None], method="plain")
     assert not r.success and str(r.status[0]).lower().endswith("singular")
     assert f"LinAlgError: {reason} (det" in r.message
+
+
+# -- rotations next to π through the pose error and the trajectories ---------------------------------
+
+def test_pose_error_and_lin_and_circ_keep_a_rotation_next_to_pi():
+    """Start and end poses 3.1 rad apart (past ROTATION_LOG_NEAR_PI_COS: the symmetric-part branch)."""
+    u = np.array([-0.36, 0.48, 0.8])
+    T = _pose(Q0)
+    T_end = T.copy()
+    T_end[:3, :3] = T[:3, :3] @ _exp(u, 3.1)
+    e = ik.pose_error(T, T_end)
+    assert np.allclose(e[:3], 0.0, atol=1e-12) and np.allclose(e[3:], 3.1 * u, rtol=0, atol=32 * EPS)
+    poses = ik.lin_trajectory(ROBOT, Q0, T_end, 10.0, 0.5, angular_speed=1.0, frame="flange")
+    assert np.allclose(poses[-1], T_end, rtol=0, atol=fk_atol_mm(ROBOT))
+    mid = ik.pose_error(T, poses[len(poses) // 2])[3:]                  # the geodesic: about u all along
+    assert np.allclose(np.cross(mid, u), 0.0, atol=1e-9)
+    T_mid, T_arc = T.copy(), T_end.copy()
+    T_mid[:3, 3] += [50.0, 30.0, 0.0]
+    T_arc[:3, 3] += [100.0, 0.0, 0.0]
+    arc = ik.circ_trajectory(ROBOT, Q0, T_mid, T_arc, 10.0, 0.5, frame="flange")
+    assert np.allclose(arc[-1], T_arc, rtol=0, atol=fk_atol_mm(ROBOT))
