@@ -206,24 +206,14 @@ VERDICTS: dict[str, str] = {
         'equivalent (dead code): three points on a circle, oriented by the normal (b − a) × (c − a), have the mid point between start and end: this internal check cannot fire',
     'ref_impl.ik.x_circ_trajectory: raise ValueError(None)':
         'equivalent (dead code): three points on a circle, oriented by the normal (b − a) × (c − a), have the mid point between start and end: this internal check cannot fire',
-    'ref_impl.ik.x_circ_trajectory: w = rotation_log(X0[:3, :3].T @ X1[:3, :4])':
-        'equivalent: rotation_log reads only the top-left 3x3 block (skew part and trace), which the (3, 4) product shares with the (3, 3) one',
-    'ref_impl.ik.x_circ_trajectory: w = rotation_log(X0[:3, :4].T @ X1[:3, :3])':
-        'equivalent: rotation_log reads only the top-left 3x3 block (skew part and trace), which the (3, 4) product shares with the (3, 3) one',
     'ref_impl.ik.x_joint_speed_check: limits = np.asarray(speed_limits, )':
         'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
     'ref_impl.ik.x_joint_speed_check: limits = np.asarray(speed_limits, dtype=None)':
         'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
     'ref_impl.ik.x_joint_speed_check: solved = ~np.isnan(ratio[:, 1])':
         'equivalent: an unsolved via-point has a NaN row: every column is NaN',
-    'ref_impl.ik.x_lin_trajectory: w = rotation_log(X0[:3, :3].T @ X1[:3, :4])':
-        'equivalent: rotation_log reads only the top-left 3x3 block (skew part and trace), which the (3, 4) product shares with the (3, 3) one',
-    'ref_impl.ik.x_lin_trajectory: w = rotation_log(X0[:3, :4].T @ X1[:3, :3])':
-        'equivalent: rotation_log reads only the top-left 3x3 block (skew part and trace), which the (3, 4) product shares with the (3, 3) one',
     'ref_impl.ik.x_pose_error: dp = np.einsum("...KI,...K->...I", R, T_target[..., :3, 3] - T[..., :3, 3])':
         'equivalent: einsum subscripts are labels; upper-case letters name the same contraction',
-    'ref_impl.ik.x_pose_error: return np.concatenate([dp, rotation_log(np.swapaxes(R, -1, -2) @ T_target[..., :3, :4])], axis=-1)':
-        'equivalent: rotation_log reads only the top-left 3x3 block (skew part and trace), which the (3, 4) product shares with the (3, 3) one',
     'ref_impl.ik.x_rotation_exp: axis = np.where(angle[..., None] > 0, w / np.where(angle > 0, angle, 1.0)[..., None], [0.0, 0.0, 2.0])':
         "equivalent: at angle 0 the rotation is the identity whatever the axis (np.where's other branch is computed but not used)",
     'ref_impl.ik.x_rotation_exp: axis = np.where(angle[..., None] > 0, w / np.where(angle > 0, angle, 1.0)[..., None], [0.0, 1.0, 1.0])':
@@ -428,14 +418,6 @@ VERDICTS: dict[str, str] = {
         'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
     'ref_impl.singularities.x_dimensionless_jacobian: J = np.asarray(J, dtype=None)':
         'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.singularities.x_elbow_distance: t = (t + k * _PI_HI) - (lo + k * _PI_LO)                # k ∈ {−2 … 2}: k·π_hi is exact':
-        'equivalent in practice: for k = ±1 the mutant shifts t by 2kπ (sin unchanged) and the k = ±1 branch is already rounded to u·π absolute (the strict xfail in tests/test_mutants_singularities.py); for k = 0 nothing changes',
-    'ref_impl.singularities.x_elbow_distance: t = (t - k * _PI_HI) - (lo - k * _PI_LO)                # k ∈ {−2 … 2}: k·π_hi is exact':
-        'equivalent in practice: for k = ±1 lo moves by 2k·π_lo ≈ 2.4·10⁻¹⁶, below the rounding the k = ±1 branch already has (the strict xfail in tests/test_mutants_singularities.py); for k = 0 nothing changes',
-    'ref_impl.singularities.x_elbow_distance: t = np.asarray(theta3, ) - hi           # exact near the zero (Sterbenz)':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.singularities.x_elbow_distance: t = np.asarray(theta3, dtype=None) - hi           # exact near the zero (Sterbenz)':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
     'ref_impl.singularities.x_jacobian_rank: sv = np.linalg.svd(dimensionless_jacobian(robot, jacobian(robot, q)), compute_uv=None)':
         'equivalent: compute_uv=None is falsy like False: numpy returns the singular values only',
     'ref_impl.singularities.x_locus_reachability: dstar_in = np.where(np.isnan(dstar), None, _shifts_within(np.nan_to_num(dstar), lim[2, 0], lim[2, 1]))':
@@ -458,6 +440,232 @@ VERDICTS: dict[str, str] = {
         'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
     'ref_impl.singularities.x_theta3_double_star_discriminant: theta2 = np.asarray(theta2, dtype=None)':
         'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'crosscheck.compare.x__near_singular: sigma_min_at_zero_ok=bool(np.all(sv[zero, -1] < sigma_zero_bound)),':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'crosscheck.compare.x__near_singular: sign41_ok=_sign_ok(s, det41, near & (np.abs(det41) >= det41_atol)),':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'crosscheck.compare.x__near_singular: slope41_ok=bool(np.all(np.abs(slope41 - order) < SLOPE_BAND)),':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'crosscheck.compare.x__near_singular: slope_lib_ok=bool(np.all(np.abs(slope_lib - order) < SLOPE_BAND)),':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'crosscheck.compare.xǁCrosscheckResultǁ__post_init__: raise ValueError(None)':
+        "message: only the error message's text changes (the ValueError is still raised)",
+    'ref_impl.ik.x__as_real_array: arr = None':
+        'equivalent: np.asarray of an ndarray returns that array itself, so skipping the isinstance shortcut gives the same object',
+    'ref_impl.ik.x__as_real_array: arr = value if (isinstance(value, np.ndarray)) and False else None':
+        'equivalent: np.asarray of an ndarray returns that array itself, so skipping the isinstance shortcut gives the same object',
+    'ref_impl.ik.x__as_real_array: if arr.dtype.kind not in "XXfiuXX":':
+        "equivalent: the kinds f, i, u are still in the text, and no numpy dtype kind is 'X'",
+    'ref_impl.ik.x__as_real_array: return arr.astype(None, copy=False)':
+        'equivalent: astype(None) is astype(float64): numpy reads dtype None as the default float64',
+    'ref_impl.ik.x__as_real_array: return arr.astype(np.float64, )':
+        'equivalent: whether astype copies matters only to a caller that writes into the result; every caller (ik, accel) only reads it',
+    'ref_impl.ik.x__as_real_array: return arr.astype(np.float64, copy=None)':
+        'equivalent: whether astype copies matters only to a caller that writes into the result; every caller (ik, accel) only reads it',
+    'ref_impl.ik.x__as_real_array: return arr.astype(np.float64, copy=True)':
+        'equivalent: whether astype copies matters only to a caller that writes into the result; every caller (ik, accel) only reads it',
+    'ref_impl.ik.x__first: return tuple(int(i) for i in np.argwhere(mask)[0]) if (mask.ndim) or True else ()':
+        'equivalent: for a 0-d mask np.argwhere gives one empty index, so the tuple is () either way',
+    'ref_impl.ik.x__guards: if abs(off) <= delta3:':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x__guards: if abs(off5) <= delta5:':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x__outside_limits: outside = np.flatnonzero((theta < lim[:, 0]) | (theta >= lim[:, 1]))':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x__outside_limits: outside = np.flatnonzero((theta <= lim[:, 0]) | (theta > lim[:, 1]))':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x__pose_error: dp = np.einsum("...KI,...K->...I", R, T_target[..., :3, 3] - T[..., :3, 3])':
+        'equivalent: einsum subscripts are labels; upper-case letters name the same contraction',
+    'ref_impl.ik.x__rotation_log: axis *= np.where(np.sum(axis * w[near_pi], +1, keepdims=True) < 0, -1.0, 1.0)':
+        'equivalent: on the 2-D arrays here axis=+1 is axis=-1',
+    'ref_impl.ik.x__rotation_log: axis *= np.where(np.sum(axis * w[near_pi], -1, keepdims=True) <= 0, -1.0, 1.0)':
+        'equivalent: Σ axis·w = 0 only at exactly π, where u·π and −u·π are the same rotation',
+    'ref_impl.ik.x__rotation_log: axis /= np.linalg.norm(axis, axis=+1, keepdims=True)':
+        'equivalent: on the 2-D arrays here axis=+1 is axis=-1',
+    'ref_impl.ik.x__rotation_log: axis /= np.where(np.sum(axis * w[near_pi], -1, keepdims=True) < 0, -1.0, 1.0)':
+        'equivalent: the factor is ±1, and dividing by ±1 is multiplying by it',
+    'ref_impl.ik.x__rotation_log: cos = np.clip((np.trace(R, axis1=-2, axis2=-1) - 1) / 2, -1.0, 2.0)   # |cos| ≤ 1 up to rounding':
+        'equivalent in practice: (tr R − 1)/2 leaves [−1, 1] only by rounding (≤ 2 u); arctan2 and the symmetric-part axis do not see that',
+    'ref_impl.ik.x__rotation_log: cos = np.clip((np.trace(R, axis1=-2, axis2=-1) - 1) / 2, -1.0, None)   # |cos| ≤ 1 up to rounding':
+        'equivalent in practice: (tr R − 1)/2 leaves [−1, 1] only by rounding (≤ 2 u); arctan2 and the symmetric-part axis do not see that',
+    'ref_impl.ik.x__rotation_log: cos = np.clip((np.trace(R, axis1=-2, axis2=-1) - 1) / 2, -2.0, 1.0)   # |cos| ≤ 1 up to rounding':
+        'equivalent in practice: (tr R − 1)/2 leaves [−1, 1] only by rounding (≤ 2 u); arctan2 and the symmetric-part axis do not see that',
+    'ref_impl.ik.x__rotation_log: cos = np.clip((np.trace(R, axis1=-2, axis2=-1) - 1) / 2, None, 1.0)   # |cos| ≤ 1 up to rounding':
+        'equivalent in practice: (tr R − 1)/2 leaves [−1, 1] only by rounding (≤ 2 u); arctan2 and the symmetric-part axis do not see that',
+    'ref_impl.ik.x__rotation_log: k = np.argmax(np.diagonal(B, axis1=-2, axis2=-1), axis=+1)':
+        'equivalent: on the 2-D arrays here axis=+1 is axis=-1',
+    'ref_impl.ik.x__rotation_log: near_pi = cos <= ROTATION_LOG_NEAR_PI_COS':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x__rotation_log: scale = np.where(s > 0, angle / s, 2.0)':
+        'equivalent: where s = 0 the skew part w is 0, so the scale multiplies zero (and next to π the symmetric part replaces it)',
+    'ref_impl.ik.x__rotation_log: with np.errstate(divide="ignore"):':
+        "equivalent: numpy's errstate only decides whether a RuntimeWarning is printed",
+    'ref_impl.ik.x__rotation_log: with np.errstate(invalid="ignore", ):':
+        "equivalent: numpy's errstate only decides whether a RuntimeWarning is printed",
+    'ref_impl.ik.x__rotation_log: with np.errstate(invalid="ignore", divide=None):':
+        "equivalent: numpy's errstate only decides whether a RuntimeWarning is printed",
+    'ref_impl.ik.x__rotation_log: with np.errstate(invalid=None, divide="ignore"):':
+        "equivalent: numpy's errstate only decides whether a RuntimeWarning is printed",
+    'ref_impl.ik.x__steps: if not ratio < MAX_VIA_POINTS:                   # also catches an overflow to inf':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x__wrist_centre: return any(lo - atol < x <= hi + atol for x in d), min(d), lo, hi':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x__wrist_centre: return any(lo - atol <= x < hi + atol for x in d), min(d), lo, hi':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x_check_rigid: (np.abs(det - 1) >= POSE_DET_ATOL,':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x_check_rigid: for bad, what in ((ortho >= POSE_ORTHO_ATOL,':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x_check_rigid: lambda i: f"rotation has det {det[i]:.6g}, not +1 (a mirror)" if (det[i] < 0) or True else':
+        'equivalent (dead branch): a rotation within POSE_ORTHO_ATOL of orthonormal (checked first) has |det| within POSE_DET_ATOL of 1 (the derivation in tolerances.py), so the det check fires only for mirrors (det ≈ −1), where every variant of this test picks the mirror message',
+    'ref_impl.ik.x_check_rigid: lambda i: f"rotation has det {det[i]:.6g}, not +1 (a mirror)" if det[i] < 1 else':
+        'equivalent (dead branch): a rotation within POSE_ORTHO_ATOL of orthonormal (checked first) has |det| within POSE_DET_ATOL of 1 (the derivation in tolerances.py), so the det check fires only for mirrors (det ≈ −1), where every variant of this test picks the mirror message',
+    'ref_impl.ik.x_check_rigid: lambda i: f"rotation has det {det[i]:.6g}, not +1 (a mirror)" if det[i] <= 0 else':
+        'equivalent (dead branch): a rotation within POSE_ORTHO_ATOL of orthonormal (checked first) has |det| within POSE_DET_ATOL of 1 (the derivation in tolerances.py), so the det check fires only for mirrors (det ≈ −1), where every variant of this test picks the mirror message',
+    'ref_impl.ik.x_check_rigid: with np.errstate(invalid="ignore"):       # huge entries give inf: rejected below':
+        "equivalent: numpy's errstate only decides whether a RuntimeWarning is printed",
+    'ref_impl.ik.x_check_rigid: with np.errstate(over="ignore", ):       # huge entries give inf: rejected below':
+        "equivalent: numpy's errstate only decides whether a RuntimeWarning is printed",
+    'ref_impl.ik.x_check_rigid: with np.errstate(over="ignore", invalid=None):       # huge entries give inf: rejected below':
+        "equivalent: numpy's errstate only decides whether a RuntimeWarning is printed",
+    'ref_impl.ik.x_check_rigid: with np.errstate(over=None, invalid="ignore"):       # huge entries give inf: rejected below':
+        "equivalent: numpy's errstate only decides whether a RuntimeWarning is printed",
+    'ref_impl.ik.x_rotation_exp: with np.errstate(over=None):':
+        "equivalent: numpy's errstate only decides whether a RuntimeWarning is printed",
+    'ref_impl.ik.x_rotation_log: P = np.zeros(R.shape[:-2] + (5, 4))':
+        "equivalent: check_rigid reads P's rotation block and row 3 only (and all entries for finiteness, where a fifth zero row is finite)",
+    'ref_impl.ik.x_solve_trajectory: bound_mm, bound_rad = 0.0, 1.0':
+        'equivalent: bound_mm and bound_rad are read only once events[k] > 0, and the guard branch that increments events[k] sets both first',
+    'ref_impl.ik.x_solve_trajectory: bound_mm, bound_rad = 1.0, 0.0':
+        'equivalent: bound_mm and bound_rad are read only once events[k] > 0, and the guard branch that increments events[k] sets both first',
+    'ref_impl.ik.x_solve_trajectory: fired_log[k] = fired':
+        "survives: `=` instead of `+=` loses a guard firing only where guards fire twice within one via-point (the log and guard_error_bound then lack the first); a killing test needs a via-point whose Newton steps bring θ'3 and then θ'5 (or θ'3 twice) onto their loci, which no fast test builds",
+    'ref_impl.ik.x_solve_trajectory: if events[k] and ep < opts["tol_mm"] + bound_mm and er <= opts["tol_rad"] + bound_rad:':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x_solve_trajectory: if events[k] and ep <= opts["tol_mm"] + bound_mm and er < opts["tol_rad"] + bound_rad:':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x_solve_trajectory: if not big < opts["max_step"]:':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.x_solve_trajectory: state, detail = Status.MAX_ITERATIONS, "XXXX"':
+        'equivalent: the initial message is replaced before any failure is reported',
+    'ref_impl.ik.x_solve_trajectory: steps, events, fired_log, )':
+        'equivalent: TrajectoryResult.failed_index defaults to None',
+    'ref_impl.jacobian.x_jacobian: for start in range(0, len(flat), ):':
+        'equivalent: with step 1 each start begins a chunk of CHUNK rows; overlapping chunks write the same rows with the same values (more work, the same result)',
+    'ref_impl.kinematics.x_dh_transform: off = np.abs(ca * ca + sa * sa - 1.0) >= RIGID_ATOL':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.kinematics.x_dh_transform: theta, d, a, ca, sa = _broadcast(names, [as_real_array(x, n, None) for x, n, u in':
+        "message: the units only enter as_real_array's error message",
+    'ref_impl.kinematics.x_dh_transform: units = ("RAD", "mm", "mm", "1", "1")':
+        "message: the units only enter as_real_array's error message",
+    'ref_impl.kinematics.x_dh_transform: units = ("XXradXX", "mm", "mm", "1", "1")':
+        "message: the units only enter as_real_array's error message",
+    'ref_impl.kinematics.x_dh_transform: units = ("rad", "MM", "mm", "1", "1")':
+        "message: the units only enter as_real_array's error message",
+    'ref_impl.kinematics.x_dh_transform: units = ("rad", "XXmmXX", "mm", "1", "1")':
+        "message: the units only enter as_real_array's error message",
+    'ref_impl.kinematics.x_dh_transform: units = ("rad", "mm", "MM", "1", "1")':
+        "message: the units only enter as_real_array's error message",
+    'ref_impl.kinematics.x_dh_transform: units = ("rad", "mm", "XXmmXX", "1", "1")':
+        "message: the units only enter as_real_array's error message",
+    'ref_impl.kinematics.x_dh_transform: units = ("rad", "mm", "mm", "1", "XX1XX")':
+        "message: the units only enter as_real_array's error message",
+    'ref_impl.kinematics.x_dh_transform: units = ("rad", "mm", "mm", "XX1XX", "1")':
+        "message: the units only enter as_real_array's error message",
+    'ref_impl.robots.x__angle_finding: ok = deviation < GEOMETRY_ATOL_RAD':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.robots.x__closest_points: if den < PARALLEL_RAD ** 2:':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.robots.x__distance_finding: ok = abs(d) < GEOMETRY_ATOL':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.robots.x_chain_geometry: axes.append(_unit(T[:3, :3] @ np.asarray(j.axis, )))':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.robots.x_chain_geometry: axes.append(_unit(T[:3, :3] @ np.asarray(j.axis, dtype=None)))':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.robots.x_classify: "l2 and √(l3² + λ4²) nonzero" if l2 > GEOMETRY_ATOL and R >= GEOMETRY_ATOL else':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.robots.x_classify: "l2 and √(l3² + λ4²) nonzero" if l2 >= GEOMETRY_ATOL and R > GEOMETRY_ATOL else':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.robots.x_classify: P1, O1 = _closest_points(p[0], u[1], p[1], u[1])':
+        "equivalent in practice: axes 1 and 2 are perpendicular here (to 1 µrad, checked above), so the foot on axis 2 of any point of axis 1 is the common normal's foot O₁, and P₁ moves only along z₀, which radial and arm project out",
+    'ref_impl.robots.x_classify: _angle_finding(u, 3, 4, False), _angle_finding(u, 4, 5, None)]':
+        "equivalent: None is falsy like False for _angle_finding's `parallel`",
+    'ref_impl.robots.x_classify: _angle_finding(u, 3, 4, None), _angle_finding(u, 4, 5, False)]':
+        "equivalent: None is falsy like False for _angle_finding's `parallel`",
+    'ref_impl.robots.x_classify: arm = (O1 - P1) + ((O1 - P1) @ z0) * z0':
+        'equivalent: O₁ − P₁ is the common normal of axes 1 and 2, so it is ⊥ z₀ and its z₀ component (added or subtracted) is 0',
+    'ref_impl.robots.x_classify: axes = np.asarray(axes, )':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.robots.x_classify: axes = np.asarray(axes, dtype=None)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.robots.x_classify: elif np.linalg.norm(arm) >= GEOMETRY_ATOL:':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.robots.x_classify: ez = np.array([0.0, 0.0, 2.0])':
+        'equivalent: ez scaled by 2 keeps the sign of u₀·ez',
+    'ref_impl.robots.x_classify: f"det ⁶J₆ ≡ 0: " + ("axes 2 and 3 coincide (l2 = 0)" if l2 < GEOMETRY_ATOL':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.robots.x_classify: findings += [_angle_finding(u, 0, 1, False), _angle_finding(u, 1, 2, True), _angle_finding(u, 2, 3, None),':
+        "equivalent: None is falsy like False for _angle_finding's `parallel`",
+    'ref_impl.robots.x_classify: findings += [_angle_finding(u, 0, 1, None), _angle_finding(u, 1, 2, True), _angle_finding(u, 2, 3, False),':
+        "equivalent: None is falsy like False for _angle_finding's `parallel`",
+    'ref_impl.robots.x_classify: findings.append(Finding(Condition.NON_DEGENERATE, l2 > GEOMETRY_ATOL and R >= GEOMETRY_ATOL, min(l2, R), "mm",':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.robots.x_classify: findings.append(Finding(Condition.NON_DEGENERATE, l2 >= GEOMETRY_ATOL and R > GEOMETRY_ATOL, min(l2, R), "mm",':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.robots.x_classify: flange = np.asarray(flange, )':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.robots.x_classify: flange = np.asarray(flange, dtype=None)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.robots.x_classify: if np.linalg.norm(radial) >= GEOMETRY_ATOL:':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.robots.x_classify: lam1, l1 = float(z0 @ (O1 + O0)), float(x0 @ (O1 - O0))':
+        'equivalent: O₀ is on axis 1 level with the vendor base origin, so z₀·O₀ = 0 and z₀·(O₁ + O₀) = z₀·(O₁ − O₀)',
+    'ref_impl.robots.x_classify: limits = np.asarray(limits, )':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.robots.x_classify: limits = np.asarray(limits, dtype=None)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.robots.x_classify: points = np.asarray(points, )':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.robots.x_classify: points = np.asarray(points, dtype=None)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.robots.x_opw_vendor_chain: lim = np.tile([-math.pi, math.pi], (N_JOINTS, 1)) if limits is None else np.asarray(limits, )':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.robots.x_opw_vendor_chain: lim = np.tile([-math.pi, math.pi], (N_JOINTS, 1)) if limits is None else np.asarray(limits, dtype=None)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.robots.x_robot_from_opw: if abs(params.b) * MM_PER_M >= GEOMETRY_ATOL:':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.robots.x_robot_from_opw: joint_signs=tuple(signs), joint_offsets=tuple(x - 0.0 for x in offsets), tool=OPW_TOOL,':
+        'equivalent: OPW_OFFSETS − OPW_SIGNS·offsets is never −0.0 (x − y = −0.0 needs x = −0.0; OPW_OFFSETS holds +0.0 and π/2), so x + 0.0 and x − 0.0 are both x',
+    'ref_impl.robots.x_robot_from_opw: lim = np.tile([-math.pi, math.pi], (N_JOINTS, 1)) if limits is None else np.asarray(limits, )':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.robots.x_robot_from_opw: lim = np.tile([-math.pi, math.pi], (N_JOINTS, 1)) if limits is None else np.asarray(limits, dtype=None)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.robots.x_robot_from_opw: lim = np.tile([-math.pi, math.pi], (N_JOINTS, 2)) if limits is None else np.asarray(limits, dtype=np.float64)':
+        'equivalent: np.tile(…, (6, 2)) repeats [−π, π] along each row; columns 0 and 1, the only ones read, are the same',
+    'ref_impl.robots.x_robot_from_opw: signs = np.asarray(OPW_SIGNS) / np.asarray(params.sign_corrections)':
+        'equivalent: sign_corrections are ±1 (checked by OpwParameters), and dividing by ±1 is multiplying by it',
+    'ref_impl.singularities.x__shifts_within: angles = np.asarray(angles, )':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.singularities.x__shifts_within: angles = np.asarray(angles, dtype=None)':
+        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
+    'ref_impl.singularities.x__shifts_within: with np.errstate(invalid=None):':
+        "equivalent: numpy's errstate only decides whether a RuntimeWarning is printed",
+    'ref_impl.singularities.x__shoulder_breakpoints: return np.unique(np.clip(points, None, upper2))':
+        'equivalent in practice: _solve_sinusoid returns base + 2πk with k from ceil((lower − base)/2π) and the loop bounded by upper, so every point is in [lower, upper] up to one rounding of the sum: the clip moves a breakpoint by at most an ulp',
+    'ref_impl.singularities.x__shoulder_breakpoints: return np.unique(np.clip(points, lower2, None))':
+        'equivalent in practice: _solve_sinusoid returns base + 2πk with k from ceil((lower − base)/2π) and the loop bounded by upper, so every point is in [lower, upper] up to one rounding of the sum: the clip moves a breakpoint by at most an ulp',
+    'ref_impl.singularities.x__solve_sinusoid: if M == 0.0 or abs(C) >= M:':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.singularities.x__solve_sinusoid: while base + 2 * math.pi * k < upper:':
+        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.singularities.x_locus_reachability: at_point, between = inside[:n].any(+1), inside[n:].any(-1)':
+        'equivalent: on the 2-D arrays here axis=+1 is axis=-1 (inside is (m, 2))',
+    'ref_impl.singularities.x_locus_reachability: at_point, between = inside[:n].any(-1), inside[n:].any(+1)':
+        'equivalent: on the 2-D arrays here axis=+1 is axis=-1 (inside is (m, 2))',
+    'ref_impl.singularities.x_locus_reachability: wrist_zeros = np.pi * np.arange(math.ceil(lo5 / math.pi), math.floor(hi5 / math.pi) + 2)':
+        'equivalent: the extra candidate (⌊hi5/π⌋ + 1)·π lies above hi5 and the filter on the next line removes it',
+    'ref_impl.singularities.x_locus_reachability: wrist_zeros = wrist_zeros[(wrist_zeros >= lo5) | (wrist_zeros <= hi5)]':
+        'equivalent in practice: the candidates kπ, ⌈lo5/π⌉ ≤ k ≤ ⌊hi5/π⌋, already lie in [lo5, hi5] (up to the rounding of kπ), so the filter keeps them all either way',
 }
 
 STATUS_DETECTED = {"killed", "timeout", "caught by type check"}
@@ -495,7 +703,7 @@ def _inside_raise(line: str, before: list[str]) -> bool:
 
 #: Validation helpers whose string arguments (the argument's name, its unit, what was expected) only
 #: enter the error message they raise.
-MESSAGE_HELPERS = ("require_robot", "_require_robot", "as_joint_array", "as_real_array", "_as_real_array", "_real",
+MESSAGE_HELPERS = ("require_robot", "_require_robot", "_require", "as_joint_array", "as_real_array", "_as_real_array", "_real",
                    "_finite_real", "_check_positive", "_check_nonnegative", "_check_bool", "_check_pose",
                    "check_poses", "poses_array", "check_rigid")
 _STRING = re.compile(r"""[rfbu]{0,2}"[^"]*"|[rfbu]{0,2}'[^']*'""")
