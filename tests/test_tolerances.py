@@ -618,3 +618,129 @@ def test_section4_claims_see_a_determinant_off_by_three_half_units(monkeypatch):
     monkeypatch.setattr(section4.ri, "jacobian_det", lambda robot, q: real(robot, q) + K * d_half_unit(p.text))
     failed = {c.key for c in section4.section4_claims(ROBOT) if not c.ok}
     assert {"det_theta5_plus", "det_theta5_minus"} <= failed
+
+
+# --- bounds of the IK gates and trajectories, and of the catalogue's vendor-chain check ---------------
+# Each: the check passes at a fraction of the bound (today's quantities are far inside), fails at K
+# times the bound as derived in its docstring, and passes that K-fold quantity once the bound is
+# LOOSER times wider.  The decisions are ref_impl.ik's own (check_poses, _steps, circ_trajectory,
+# solve_trajectory) and crosscheck.report's (`_vendor_errors`).
+
+from ref_impl import ik  # noqa: E402  (the section's module)
+
+
+def d_pose_ortho() -> float:
+    """An entry written with 10 significant digits is off by ≤ 5·10⁻¹¹, an entry of RᵀR by ≤ 3·10⁻¹⁰: 10⁻⁹."""
+    return 1e-9
+
+
+def _scaled_pose(s: float) -> np.ndarray:
+    """FK of the IRB-1400 with its rotation scaled by 1 + s: max |RᵀR − I| = 2s + s²."""
+    T = ri.forward_kinematics(ROBOT, np.array([0.2, 0.1, -0.3, 0.5, 0.8, -0.4]))
+    T[:3, :3] *= 1 + s
+    return T
+
+
+def _refused(fn) -> bool:
+    try:
+        fn()
+    except ValueError:
+        return True
+    return False
+
+
+def test_pose_ortho_atol_twin(monkeypatch):
+    ok = lambda s: not _refused(lambda: ik.check_poses("poses", _scaled_pose(s)[None]))  # noqa: E731
+    assert ok(0.25 * d_pose_ortho())                       # |RᵀR − I| = 0.5 of the bound
+    assert not ok(K / 2 * d_pose_ortho())                  # |RᵀR − I| = K bounds
+    monkeypatch.setattr(ik, "POSE_ORTHO_ATOL", LOOSER * ik.POSE_ORTHO_ATOL)
+    monkeypatch.setattr(ik, "POSE_DET_ATOL", LOOSER * ik.POSE_DET_ATOL)
+    assert ok(K / 2 * d_pose_ortho())
+
+
+def test_pose_det_atol_admits_what_the_orthonormality_bound_admits_and_no_mirror():
+    """POSE_DET_ATOL only has to let through what POSE_ORTHO_ATOL lets through (det (1 + s)³ ≈ 1 + 3s at
+    |RᵀR − I| = 2s ≤ the bound) and to refuse mirrors (det −1, 2 away): a tighter one refuses the
+    first, and no loosening short of 4·10⁸ times can pass the second — the check has nothing between."""
+    s = 0.49 * d_pose_ortho()
+    assert abs(np.linalg.det(_scaled_pose(s)[:3, :3]) - 1) > 1.4 * d_pose_ortho()
+    assert ik.check_poses("poses", _scaled_pose(s)[None]).shape == (1, 4, 4)
+    mirror = _scaled_pose(0.0)
+    mirror[:3, 0] *= -1
+    with pytest.raises(ValueError, match="not \\+1 \\(a mirror\\)"):
+        ik.check_poses("poses", mirror[None])
+
+
+def d_step_rtol() -> float:
+    """A duration/dt that is a whole number n up to a few u of rounding: 10⁻⁹ leaves real remainders alone."""
+    return 1e-9
+
+
+def test_step_rtol_twin(monkeypatch):
+    """1000 steps of 0.01 s at 200 mm/s; a remainder of 0.3 bound is absorbed, of K bounds is one step more."""
+    speed, dt, n = 200.0, 0.01, 1000
+    steps = lambda rel: ik._steps(n * dt * speed * (1 + rel), 0.0, speed, None, dt)  # noqa: E731
+    assert steps(0.3 * d_step_rtol()) == n
+    assert steps(K * d_step_rtol()) == n + 1
+    monkeypatch.setattr(ik, "STEP_RTOL", LOOSER * ik.STEP_RTOL)
+    assert steps(K * d_step_rtol()) == n
+
+
+def d_collinear_rtol() -> float:
+    """The sine of the angle at the start below which the arc's radius exceeds 10¹² chords."""
+    return 1e-12
+
+
+def test_collinear_rtol_twin(monkeypatch):
+    """CIRC start, mid 50 mm along and h aside, end 100 mm along: the sine at the start is h/50 mm.
+    The check refuses below the bound, so here the *accepted* side is the one a loosening breaks."""
+    q0 = np.array([0.2, 0.1, -0.3, 0.5, 0.8, -0.4])
+    T0 = ri.forward_kinematics(ROBOT, q0)
+
+    def circ(sine):
+        Tm, Te = T0.copy(), T0.copy()
+        Tm[:3, 3] += [50.0, 50.0 * sine, 0.0]
+        Te[:3, 3] += [100.0, 0.0, 0.0]
+        return lambda: ik.circ_trajectory(ROBOT, q0, Tm, Te, 100.0, 0.1, frame="flange")
+    assert _refused(circ(0.3 * d_collinear_rtol()))
+    assert not _refused(circ(K * d_collinear_rtol()))
+    monkeypatch.setattr(ik, "COLLINEAR_RTOL", LOOSER * ik.COLLINEAR_RTOL)
+    assert _refused(circ(K * d_collinear_rtol()))
+
+
+@pytest.mark.parametrize("what", ["mm", "rad"])
+def test_ik_tol_twin(what):
+    """A start 0.5 tolerance from the target is converged with no iteration; K tolerances away, Newton
+    iterates; with a LOOSER-fold tolerance the K-fold start is accepted as it is."""
+    q0 = np.array([0.2, 0.1, -0.3, 0.5, 0.8, -0.4])
+    T0 = ri.forward_kinematics(ROBOT, q0)
+    tol = {"mm": ri.tolerances.IK_TOL_MM, "rad": ri.tolerances.IK_TOL_RAD}[what]
+    derived = {"mm": 1e-6, "rad": 1e-9}[what]                 # the docstring's defaults, transcribed
+
+    def iterations(off, **options):
+        T = T0.copy()
+        if what == "mm":
+            T[0, 3] += off
+        else:
+            c, s = math.cos(off), math.sin(off)
+            T[:3, :3] = T0[:3, :3] @ np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+        r = ik.solve_trajectory(ROBOT, q0, T[None], method="plain", **options)
+        assert r.success, r.message
+        return int(r.iterations[0])
+    assert iterations(0.5 * derived) == 0
+    assert iterations(K * derived) >= 1
+    assert iterations(K * derived, **{f"tol_{what}": LOOSER * tol}) == 0
+
+
+def test_vendor_flange_bounds_twin():
+    """crosscheck.report's vendor-chain check: the catalogue's base·T6·tool against the vendor chain in
+    Pinocchio passes; with the tool moved by K of the bound (2·fk_atol_mm, derived) it fails."""
+    from crosscheck import report
+    from ref_impl import robots as rb
+    robot = rb.catalogue()["kuka_kr16_2"]
+    fk, _, ok = report._vendor_errors(robot, np.random.default_rng(SEED))
+    assert ok, fk
+    tool = np.array(robot.tool)
+    tool[0, 3] += K * 2 * d_fk_mm(robot)
+    fk, _, ok = report._vendor_errors(dataclasses.replace(robot, tool=tuple(map(tuple, tool))), np.random.default_rng(SEED))
+    assert not ok and fk >= K * 2 * d_fk_mm(robot) * 0.99
