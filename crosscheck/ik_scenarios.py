@@ -40,6 +40,7 @@ from ref_impl import ik
 from ref_impl import singularities as sg
 
 from .paper import GRIPPER_LAMBDA7_MM, SECTION4
+from .render import markdown_table
 
 #: LIN parameters: 250 mm/s at a 4 ms interpolation step, 1 mm between via-points.
 SPEED_MM_S = 250.0
@@ -876,14 +877,11 @@ def paper_gripper_bound_mm() -> float:
 
 
 def render_markdown(records: Iterable[IKRecord]) -> str:
-    lines = ["| scenario | method | success | status | via-points | iterations mean / max | "
-             "largest joint step [rad] | flange error [mm] / [rad] | gripper error [mm] | guards fired | "
-             "joint speed / limit | message |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for r in records:
-        lines.append(f"| {r.scenario} | {r.method} | {'yes' if r.success else 'no'} | {r.status} | {r.n_via_points} | "
-                     f"{r.iterations_mean:.2f} / {r.iterations_max} | {r.max_joint_step_rad:.3g} | "
-                     f"{r.max_position_error_mm:.2g} / {r.max_orientation_error_rad:.2g} | {r.max_gripper_error_mm:.2g} | "
-                     f"{r.guard_events} | {r.joint_speed_ratio:.3g}{' (limits crossed)' if r.limits_crossed else ''} | "
-                     f"{r.message} |")
-    return "\n".join(lines) + "\n"
+    rows = [f"| {r.scenario} | {r.method} | {'yes' if r.success else 'no'} | {r.status} | {r.n_via_points} | "
+            f"{r.iterations_mean:.2f} / {r.iterations_max} | {r.max_joint_step_rad:.3g} | "
+            f"{r.max_position_error_mm:.2g} / {r.max_orientation_error_rad:.2g} | {r.max_gripper_error_mm:.2g} | "
+            f"{r.guard_events} | {r.joint_speed_ratio:.3g}{' (limits crossed)' if r.limits_crossed else ''} | "
+            f"{r.message} |" for r in records]
+    return markdown_table(["scenario", "method", "success", "status", "via-points", "iterations mean / max",
+                           "largest joint step [rad]", "flange error [mm] / [rad]", "gripper error [mm]",
+                           "guards fired", "joint speed / limit", "message"], rows)

@@ -2,8 +2,15 @@
 from __future__ import annotations
 
 import math
+from typing import Iterable
 
 from .compare import CrosscheckResult, Record
+
+
+def markdown_table(header: Iterable[str], rows: Iterable[str]) -> str:
+    """A markdown table: the header cells, the rule, then the rows (each already "| … |")."""
+    header = list(header)
+    return "\n".join(["| " + " | ".join(header) + " |", "|" + "---|" * len(header), *rows]) + "\n"
 
 
 def _g(x: float, digits: int = 2) -> str:
@@ -16,19 +23,14 @@ def _verdict(ok: bool, failures: list[str] | None = None) -> str:
 
 def errors_table(results: list[CrosscheckResult], sample_set: str = "random") -> str:
     """One row per robot, library and model path on one sample set."""
-    lines = ["| robot | library | model path | n | FK max [mm] | linear rows max / p99 [mm] | "
-             "angular rows max / p99 | rel. Frobenius max | det LU / bound | ∏σ / bound | "
-             "tolerance linear / angular | verdict |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for res in results:
-        for r in res.records:
-            if r.sample_set != sample_set:
-                continue
-            lines.append(f"| {r.robot} | {r.library} | {r.path} | {r.n} | {_g(r.fk_pos_max_mm)} | "
-                         f"{_g(r.lin_max_mm)} / {_g(r.lin_p99_mm)} | {_g(r.ang_max)} / {_g(r.ang_p99)} | "
-                         f"{_g(r.rel_fro_max)} | {_g(r.det_lu_ratio_max)} | {_g(r.det_sv_ratio_max)} | "
-                         f"{_g(r.lin_atol_mm)} / {_g(r.ang_atol)} | {_verdict(r.ok, r.failures())} |")
-    return "\n".join(lines) + "\n"
+    rows = [f"| {r.robot} | {r.library} | {r.path} | {r.n} | {_g(r.fk_pos_max_mm)} | "
+            f"{_g(r.lin_max_mm)} / {_g(r.lin_p99_mm)} | {_g(r.ang_max)} / {_g(r.ang_p99)} | "
+            f"{_g(r.rel_fro_max)} | {_g(r.det_lu_ratio_max)} | {_g(r.det_sv_ratio_max)} | "
+            f"{_g(r.lin_atol_mm)} / {_g(r.ang_atol)} | {_verdict(r.ok, r.failures())} |"
+            for res in results for r in res.records if r.sample_set == sample_set]
+    return markdown_table(["robot", "library", "model path", "n", "FK max [mm]", "linear rows max / p99 [mm]",
+                           "angular rows max / p99", "rel. Frobenius max", "det LU / bound", "∏σ / bound",
+                           "tolerance linear / angular", "verdict"], rows)
 
 
 def _near_row(r: Record) -> str:
@@ -43,10 +45,7 @@ def _near_row(r: Record) -> str:
 
 def near_singular_table(results: list[CrosscheckResult]) -> str:
     """One row per robot, near-singular set, library and model path."""
-    lines = ["| robot | set | library, path | order | share within limits | slope of (4.1) | "
-             "slope of the library's det | sign as (−1)^order | rank at ε = 0 | σ_min at ε = 0 / bound | "
-             "configs where rank 6 is required | linear rows max [mm] | verdict |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for res in results:
-        lines += [_near_row(r) for r in res.records if r.near]
-    return "\n".join(lines) + "\n"
+    return markdown_table(["robot", "set", "library, path", "order", "share within limits", "slope of (4.1)",
+                           "slope of the library's det", "sign as (−1)^order", "rank at ε = 0",
+                           "σ_min at ε = 0 / bound", "configs where rank 6 is required", "linear rows max [mm]",
+                           "verdict"], [_near_row(r) for res in results for r in res.records if r.near])

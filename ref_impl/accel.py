@@ -246,38 +246,11 @@ def _pose_error(T, X, near_pi_cos, e, M):
 
 
 @_njit()
-def _lu_solve(A, b, x):
-    """x (6,) ← A⁻¹b by LU with partial pivoting, in place on A (6, 6) and b (6,).
-    Returns False on an exactly zero pivot (where LAPACK's dgesv reports a singular matrix)."""
-    n = 6
-    for c in range(n):
-        p, amax = c, abs(A[c, c])
-        for r in range(c + 1, n):
-            if abs(A[r, c]) > amax:
-                p, amax = r, abs(A[r, c])
-        if amax == 0.0:
-            return False
-        if p != c:
-            for j in range(n):
-                A[c, j], A[p, j] = A[p, j], A[c, j]
-            b[c], b[p] = b[p], b[c]
-        for r in range(c + 1, n):
-            f = A[r, c] / A[c, c]
-            for j in range(c + 1, n):
-                A[r, j] -= f * A[c, j]
-            b[r] -= f * b[c]
-    for i in range(n - 1, -1, -1):
-        v = b[i]
-        for j in range(i + 1, n):
-            v -= A[i, j] * x[j]
-        x[i] = v / A[i, i]
-    return True
-
-
-@_njit()
-def _lu_det(A):
-    """det A (6, 6) by LU with partial pivoting, in place (as numpy.linalg.det)."""
-    n, det = 6, 1.0
+def _lu_eliminate(A, b):
+    """Gaussian elimination with partial pivoting, in place: A (6, 6) ← U, b (6,) ← L⁻¹Pb.
+    Returns the sign of the row permutation (±1.0), or 0.0 on an exactly zero pivot (where
+    LAPACK's dgesv reports a singular matrix)."""
+    n, sign = 6, 1.0
     for c in range(n):
         p, amax = c, abs(A[c, c])
         for r in range(c + 1, n):
@@ -288,12 +261,37 @@ def _lu_det(A):
         if p != c:
             for j in range(n):
                 A[c, j], A[p, j] = A[p, j], A[c, j]
-            det = -det
-        det *= A[c, c]
+            b[c], b[p] = b[p], b[c]
+            sign = -sign
         for r in range(c + 1, n):
             f = A[r, c] / A[c, c]
             for j in range(c + 1, n):
                 A[r, j] -= f * A[c, j]
+            b[r] -= f * b[c]
+    return sign
+
+
+@_njit()
+def _lu_solve(A, b, x):
+    """x (6,) ← A⁻¹b by LU with partial pivoting, in place on A (6, 6) and b (6,).
+    Returns False on an exactly zero pivot (where LAPACK's dgesv reports a singular matrix)."""
+    if _lu_eliminate(A, b) == 0.0:
+        return False
+    for i in range(5, -1, -1):
+        v = b[i]
+        for j in range(i + 1, 6):
+            v -= A[i, j] * x[j]
+        x[i] = v / A[i, i]
+    return True
+
+
+@_njit()
+def _lu_det(A, scratch):
+    """det A (6, 6) by LU with partial pivoting (as numpy.linalg.det), in place on A; scratch (6,)
+    is overwritten."""
+    det = _lu_eliminate(A, scratch)
+    for c in range(6):
+        det *= A[c, c]
     return det
 
 
@@ -364,7 +362,7 @@ def _step(P, method, J, e, damping, adaptive, w0, sv_rtol, dtheta, M, N, v, u, s
             for i in range(6):
                 for j in range(6):
                     M[i, j] = N[i, j]
-            w = abs(_lu_det(M))
+            w = abs(_lu_det(M, v))           # v: scratch, solved for below
             lam = damping * (1 - (w / w0)) if w < w0 else 0.0
         for i in range(6):
             for j in range(6):

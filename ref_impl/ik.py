@@ -17,7 +17,7 @@ import numpy as np
 
 from .jacobian import jacobian
 from .kinematics import axis_angle_matrix, forward_kinematics, gripper_matrix
-from .robot import Robot, as_joint_array, check_within_limits
+from .robot import Robot, as_joint_array, check_within_limits, real_array
 from .singularities import minimal_increment, singular_theta3_double_star, theta3_star_roots
 from .tolerances import (WRIST_DISTANCE_REL, COLLINEAR_RTOL, IK_TOL_MM, IK_TOL_RAD, POSE_DET_ATOL, POSE_ORTHO_ATOL,
                          ROTATION_LOG_NEAR_PI_COS, STEP_RTOL, guard_increment_bounds)
@@ -130,15 +130,7 @@ def _check_joint_vector(name: str, value: Any) -> np.ndarray:
 
 
 def _as_real_array(name: str, value: Any, expected: str) -> np.ndarray:
-    arr = value if isinstance(value, np.ndarray) else None
-    if arr is None:
-        try:
-            arr = np.asarray(value)
-        except (TypeError, ValueError) as exc:
-            raise TypeError(f"{name} must be a real array {expected}, got {type(value).__name__}") from exc
-    if arr.dtype.kind not in "fiu":
-        raise TypeError(f"{name} must be a real array {expected}, got dtype {arr.dtype}")
-    return arr.astype(np.float64, copy=False)
+    return real_array(value, name, f"a real array {expected}")
 
 
 def _index(name: str, idx: tuple[int, ...]) -> str:

@@ -35,23 +35,33 @@ def _finite_real(name: str, value: Any, unit: str = "mm") -> float:
     return value
 
 
+def real_array(x: Any, name: str, described: str) -> np.ndarray:
+    """float64 array of x (a view if x is already a real ndarray), else TypeError naming the
+    argument: x is not numeric (str, bool, complex, object, ragged).  `described` completes
+    "{name} must be …", e.g. "a real array [mm]".  Finiteness is the caller's check."""
+    if isinstance(x, np.ndarray) and x.dtype.kind in "fiu":
+        return x.astype(np.float64, copy=False)
+    try:
+        arr = np.asarray(x)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"{name} must be {described}, got {x!r}") from exc
+    if arr.dtype.kind not in "fiu":
+        raise TypeError(f"{name} must be {described}, got dtype {arr.dtype} ({type(x).__name__})")
+    return arr.astype(np.float64)
+
+
+def check_finite(arr: np.ndarray, name: str, unit: str = "") -> np.ndarray:
+    """arr, or ValueError naming the argument and the index of its first NaN or ±inf."""
+    if not np.all(np.isfinite(arr)):
+        idx = tuple(int(i) for i in np.argwhere(~np.isfinite(arr))[0])
+        raise ValueError(f"{name} must be finite{f' [{unit}]' if unit else ''}, got {arr[idx]} at index {idx}")
+    return arr
+
+
 def as_real_array(x: Any, name: str, unit: str) -> np.ndarray:
     """float64 array of the real, finite x, else TypeError (not numeric: str, bool, complex, object,
     ragged) or ValueError (NaN or ±inf, with the index of the first), naming the argument."""
-    if isinstance(x, np.ndarray) and x.dtype.kind in "fiu":
-        arr = x.astype(np.float64, copy=False)
-    else:
-        try:
-            arr = np.asarray(x)
-        except (TypeError, ValueError) as exc:
-            raise TypeError(f"{name} must be a real array [{unit}], got {x!r}") from exc
-        if arr.dtype.kind not in "fiu":
-            raise TypeError(f"{name} must be a real array [{unit}], got dtype {arr.dtype} ({type(x).__name__})")
-        arr = arr.astype(np.float64)
-    if not np.all(np.isfinite(arr)):
-        idx = tuple(int(i) for i in np.argwhere(~np.isfinite(arr))[0])
-        raise ValueError(f"{name} must be finite [{unit}], got {arr[idx]} at index {idx}")
-    return arr
+    return check_finite(real_array(x, name, f"a real array [{unit}]"), name, unit)
 
 
 def _at(idx: tuple[int, ...]) -> str:
@@ -268,22 +278,10 @@ def as_joint_array(q: Any, name: str = "q", unit: str = "rad") -> np.ndarray:
     Raises TypeError for non-numeric input and ValueError for a wrong last dimension or a
     non-finite value, naming the argument.
     """
-    if isinstance(q, np.ndarray) and q.dtype.kind in "fiu":
-        arr = q.astype(np.float64, copy=False)
-    else:
-        try:
-            arr = np.asarray(q)
-        except (TypeError, ValueError) as exc:
-            raise TypeError(f"{name} must be a real array of shape (..., 6) [{unit}], got {q!r}") from exc
-        if arr.dtype.kind not in "fiu":
-            raise TypeError(f"{name} must be a real array of shape (..., 6) [{unit}], got dtype {arr.dtype}")
-        arr = arr.astype(np.float64)
+    arr = real_array(q, name, f"a real array of shape (..., 6) [{unit}]")
     if arr.ndim == 0 or arr.shape[-1] != N_JOINTS:
         raise ValueError(f"{name} must have shape (..., 6) [{unit}], got {arr.shape}")
-    if not np.all(np.isfinite(arr)):
-        idx = tuple(int(i) for i in np.argwhere(~np.isfinite(arr))[0])
-        raise ValueError(f"{name} must be finite, got {arr[idx]} at index {idx}")
-    return arr
+    return check_finite(arr, name)
 
 
 def within_limits(robot: Robot, q: Any) -> np.ndarray:

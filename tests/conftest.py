@@ -43,3 +43,14 @@ class Built:
 @pytest.fixture(scope="session")
 def built() -> Built:
     return Built()
+
+
+def pytest_collection_modifyitems(config, items):
+    """Under pytest-xdist (.ci/run runs the suite with `-n auto --dist loadgroup`), each test module
+    runs whole on one worker, so that its module fixtures are built once; and every module that
+    reads the session's `built` results joins one group, so that each report is built once, not once
+    per worker."""
+    uses_built = {item.nodeid.split("::")[0] for item in items if "built" in getattr(item, "fixturenames", ())}
+    for item in items:
+        module = item.nodeid.split("::")[0]
+        item.add_marker(pytest.mark.xdist_group("built" if module in uses_built else module))

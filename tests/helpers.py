@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
 import ref_impl as ri
 from crosscheck import proofs
@@ -22,6 +23,18 @@ ROBOTS = {
     "l1_zero": ri.Robot(l1=0.0, l2=450.0, l3=90.0, lambda1=330.0, lambda4=410.0, lambda6=80.0, name="l1_zero"),
     "l3_zero": ri.Robot(l1=75.0, l2=270.0, l3=0.0, lambda1=335.0, lambda4=295.0, lambda6=80.0, name="l3_zero"),
 }
+
+
+#: The catalogue robots a catalogue-wide test runs on in the fast suite (`-m "not slow"`): the paper's
+#: robot and the KR 16-2, whose l3 < 0 and λ4 < 0 flip the signs of the elbow factor; the rest of
+#: the catalogue runs in the whole suite.
+FAST_CATALOGUE = ("irb1400", "kuka_kr16_2")
+
+
+def catalogue_params(names) -> list:
+    """pytest parameters over catalogue names: those of FAST_CATALOGUE as they are, the others
+    marked slow."""
+    return [pytest.param(n, id=n, marks=() if n in FAST_CATALOGUE else pytest.mark.slow) for n in names]
 
 
 def random_q(rng: np.random.Generator, robot: ri.Robot, n: int = N_RANDOM) -> np.ndarray:

@@ -155,9 +155,14 @@ def test_the_comparison_sees_the_guards_and_the_failures():
     assert (ref.status, ref.message) == (plain.status, plain.message)
 
 
+#: Seeded random LINs of IRB-1400 per method in the fast suite (the slow tests below run 4 on every
+#: catalogue robot).
+N_FAST_RANDOM_LINS = 2
+
+
 @pytest.mark.parametrize("label", list(CONFIGS))
 def test_compiled_equals_numpy_on_seeded_random_lins(label):
-    for theta0, poses in random_lins(ROBOT, np.random.default_rng(SEED), 4):
+    for theta0, poses in random_lins(ROBOT, np.random.default_rng(SEED), N_FAST_RANDOM_LINS):
         ref, acc = _both(ROBOT, theta0, poses, label)
         assert_same_result(ROBOT, theta0, poses, ref, acc)
 

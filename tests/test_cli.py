@@ -5,7 +5,7 @@ import sys
 
 import pytest
 
-from crosscheck import libraries
+from crosscheck import libraries, proofs
 from crosscheck.__main__ import MAX_N, main
 from crosscheck.libraries import pinocchio as pinocchio_adapter
 
@@ -47,8 +47,12 @@ def test_crosscheck_command_fails_naming_the_check(monkeypatch, capsys):
     assert "FAILED irb1400/pinocchio/dh/random: jacobian" in err
 
 
-def test_prove_command_lists_the_errata(capsys):
-    assert main(["prove"]) == 0
+def test_prove_command_lists_the_errata(capsys, monkeypatch, built):
+    # the command prints the symbolic run it builds; that run (7 s of SymPy) is the session's, whose
+    # verdicts tests/test_proofs.py asserts, so the command is handed it rather than proving twice
+    calls, symbolic = [], built["proofs"]
+    monkeypatch.setattr(proofs, "build_proofs", lambda robot=None: calls.append(robot) or symbolic)
+    assert main(["prove"]) == 0 and calls == [None]
     out = capsys.readouterr().out
     assert "misprint" in out and "dz6 = dx7" in out
 

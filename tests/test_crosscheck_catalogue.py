@@ -8,7 +8,7 @@ from crosscheck.urdf import urdf_from_vendor_chain
 from ref_impl import robots as rb
 from ref_impl.tolerances import FK_ROT_ATOL, fk_atol_mm, jacobian_atol
 
-from helpers import worst
+from helpers import catalogue_params, worst
 
 CATALOGUE = rb.catalogue()
 VENDOR = [c.name for c in rb.VENDOR_CHAINS]
@@ -31,7 +31,7 @@ def test_crosscheck_vendor_urdf_in_pinocchio(name, rng):
     assert np.all(err <= atol), worst(err / atol)
 
 
-@pytest.mark.parametrize("name", list(CATALOGUE))
+@pytest.mark.parametrize("name", catalogue_params(CATALOGUE))
 def test_crosscheck_every_catalogue_robot(name):
     result = compare.run(CATALOGUE[name], n_random=300, n_base=2)
     assert result.ok, result.failures()

@@ -34,9 +34,9 @@ def _by_name(name: str) -> dict:
 
 
 @pytest.fixture(scope="module")
-def irb1400():
-    """Every scenario of IRB-1400 by every method."""
-    return sc.run_all(ri.IRB1400)
+def irb1400(built):
+    """Every scenario of IRB-1400 by every method: the IK report's run (`sc.run_all(ri.IRB1400)`)."""
+    return built["ik"].scenarios
 
 
 # -- names, enums, zeros ---------------------------------------------------------------------

@@ -13,6 +13,8 @@ from ref_impl.robots import catalogue
 from ref_impl.singularities import SHOULDER
 from ref_impl.tolerances import factor_atol_mm, jacobian_det_atol, root_atol_rad
 
+from helpers import catalogue_params
+
 CATALOGUE = catalogue()
 #: Names of the near-singular sets in the order the reports render them.
 NAMES = ["wrist", "elbow(1)", "elbow(2)", "shoulder(1)", "shoulder(2)", "wrist+elbow(1)", "wrist+shoulder(1)",
@@ -124,7 +126,7 @@ def test_margin_twin_a_nearby_locus_breaks_the_slope_and_the_margin_does_not():
 SEEDS = range(40)
 
 
-@pytest.mark.parametrize("name", list(CATALOGUE))
+@pytest.mark.parametrize("name", catalogue_params(CATALOGUE))
 def test_margins_hold_at_every_sample_and_ref_impl_det_has_the_order(name):
     robot = CATALOGUE[name]
     for seed in SEEDS:
@@ -181,7 +183,7 @@ def _no_failure(robot, seed, n):
     assert result.records and result.ok, (robot.name, seed, n, result.failures())
 
 
-@pytest.mark.parametrize("name", list(CATALOGUE))
+@pytest.mark.parametrize("name", catalogue_params(CATALOGUE))
 def test_crosscheck_samples_give_no_false_disagreement(name):
     for seed, n in ((8, 10), (21, 1)):
         _no_failure(CATALOGUE[name], seed, n)
