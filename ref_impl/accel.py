@@ -674,6 +674,78 @@ def solve_trajectory(robot: Robot, theta_start: Any, poses: Any, method: Any = "
     return results if run.batched else results[0]
 
 
+class ViaPointSolver:
+    """`solve_trajectory` on one via-point at a time, for a controller's cycle: the robot, method and
+    options are checked and the kernel's constants and work arrays built once, here; each call
+    checks its input inside the compiled code and returns the same θ' and `ik.Status` as
+    `solve_trajectory(robot, theta, pose[None], method, **options)` (tests/test_accel_ik.py holds
+    the two equal).
+
+        >>> step = ViaPointSolver(IRB1400, "guarded")
+        >>> theta, status = step(theta, T6)          # θ' (6,) [rad], the flange pose (4, 4) [mm]
+
+    Returns (θ' (6,) a new array, NaN where not solved; the status).  Bad input raises the errors
+    `solve_trajectory` raises, naming theta or pose; for the failure's message (or a via-point that
+    fires more guards than the work log holds) the call is handed to `solve_trajectory`.
+    """
+
+    def __init__(self, robot: Robot, method: Any = "guarded", **options) -> None:
+        ik._require_robot(robot, "ViaPointSolver")
+        _require_numba()
+        self.robot, self.method = robot, ik.check_method(method)
+        self.options = dict(options)
+        checked = ik.check_options(robot, options)
+        self._P, self._iopts = _setup(robot, self.method, tuple(sorted(checked.items())))
+        self._check_limits = checked["check_limits"]
+        self._theta0, self._poses = np.zeros((1, 6)), np.zeros((1, 1, 4, 4))
+        self._out, self._fout = np.empty((1, 1, 6)), np.empty((1, 3, 1))
+        self._iout, self._log_start = np.empty((1, 3, 1), dtype=np.int64), np.empty((1, 2), dtype=np.int64)
+        self._log = np.empty((1, _LOG_PER_VIA_POINT + 1 if self.method.guarded else 1), dtype=np.int64)
+        self._fail = np.zeros((1, 7))
+        self._statuses = tuple(ik.Status)
+
+    def __call__(self, theta: Any, pose: Any) -> tuple[np.ndarray, "ik.Status"]:
+        if (type(theta) is not np.ndarray or theta.dtype != np.float64 or theta.shape != (6,)
+                or type(pose) is not np.ndarray or pose.dtype != np.float64 or pose.shape != (4, 4)):
+            return self._checked(theta, pose)
+        code = _via_point(self._P, self._iopts, theta, pose, self._theta0, self._poses, self._out, self._fout,
+                          self._iout, self._log, self._log_start, self._fail, POSE_ORTHO_ATOL - _GATE_MARGIN,
+                          POSE_DET_ATOL - _GATE_MARGIN)
+        if code < -1:                            # an input the gate does not pass, or a log too short
+            return self._checked(theta, pose)
+        return self._out[0, 0].copy(), self._statuses[self._iout[0, 1, 0]]
+
+    def _checked(self, theta: Any, pose: Any) -> tuple[np.ndarray, "ik.Status"]:
+        """The reference path: `solve_trajectory`'s own checks (which raise on bad input) and result."""
+        theta = as_joint_array(theta, "theta")
+        if theta.shape != (6,):
+            raise ValueError(f"theta must have shape (6,) [rad] (one configuration), got {theta.shape}")
+        if self._check_limits:
+            check_within_limits(self.robot, theta, "theta")
+        r = solve_trajectory(self.robot, theta, ik._check_pose("pose", pose)[None], self.method, **self.options)
+        return r.theta[0].copy(), r.status[0]
+
+
+@_njit()
+def _via_point(P, iopts, theta, pose, theta0, poses, out_theta, fout, iout, log, log_start, fail, ortho_atol,
+               det_atol):
+    """`ViaPointSolver`'s compiled call: the gate of `_Run.prepare` (θ' finite and, with
+    check_limits, inside the limits; the pose certainly rigid), then `_solve_one` on the single
+    via-point.  Returns −3 for an input the gate does not pass, else what `_solve_one` returns."""
+    for i in range(6):
+        if not math.isfinite(theta[i]):
+            return -3
+        if iopts[3] != 0 and (theta[i] < P[_P_LIMITS + 2 * i] or theta[i] > P[_P_LIMITS + 2 * i + 1]):
+            return -3
+        theta0[0, i] = theta[i]
+    for i in range(4):
+        for j in range(4):
+            poses[0, 0, i, j] = pose[i, j]
+    if not _poses_clear(poses[0], ortho_atol, det_atol):
+        return -3
+    return _solve_one(P, iopts, theta0[0], poses[0], out_theta[0], fout[0], iout[0], log[0], log_start[0], fail[0])
+
+
 class _Run:
     """One checked call of the kernel: `prepare` (the reference's gate, the constants, the output
     arrays), `execute` (the compiled part; what benchmarks/bench_ik.py times as "kernel only"),

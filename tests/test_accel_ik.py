@@ -338,3 +338,56 @@ def test_compiled_guards_decide_as_apply_guards_at_and_beside_every_locus(name):
         for g in ref_fired:
             counts[tuple(ik.Guard).index(g)] += 1
     assert counts[[0, 2, 3]].min() > 0                         # Θ'3*, Θ'3** and θ'5 guards all fired
+
+
+# -- ViaPointSolver: one via-point per call, as a controller calls it --------------------------------------
+
+@pytest.mark.parametrize("label", list(CONFIGS))
+def test_via_point_solver_equals_solve_trajectory_on_every_ik_scenario(label):
+    # each via-point of every IRB-1400 scenario from the trajectory's previous solution: the same
+    # kernel, so the same bits and status as a one-via-point solve_trajectory
+    method, opts = CONFIGS[label]
+    step = accel.ViaPointSolver(ROBOT, method, **opts, check_limits=False)
+    compared = 0
+    for s in ik_scenarios.scenarios(ROBOT):
+        traj = accel.solve_trajectory(ROBOT, s.theta_start, s.poses, method=method, **opts, check_limits=False)
+        starts = np.vstack([s.theta_start, traj.theta[:-1]])
+        for k in range(len(s.poses)):
+            if np.isnan(starts[k]).any():
+                break
+            theta, status = step(starts[k], s.poses[k])
+            one = accel.solve_trajectory(ROBOT, starts[k], s.poses[k][None], method=method, **opts, check_limits=False)
+            assert status is one.status[0] and np.array_equal(theta, one.theta[0], equal_nan=True), (s.name, k)
+            compared += 1
+    assert compared >= 500
+
+
+def test_via_point_solver_checks_its_input_as_solve_trajectory_does():
+    step = accel.ViaPointSolver(ROBOT)
+    q = np.array([0.1, 0.3, -0.2, 0.4, 0.5, 0.6])
+    T = ri.forward_kinematics(ROBOT, q + 1e-3)
+    theta, status = step(q.tolist(), T.tolist())                 # lists take the checked path
+    assert status is ik.Status.CONVERGED and np.array_equal(theta, step(q, T)[0])
+    with pytest.raises(ValueError, match=r"theta must have shape"):
+        step(np.zeros(5), T)
+    with pytest.raises(ValueError, match=r"theta must have shape \(6,\) \[rad\] \(one configuration\)"):
+        step(np.zeros((2, 6)), T)
+    with pytest.raises(ValueError, match="theta must be finite"):
+        step(np.array([0, 0, np.nan, 0, 0, 0.0]), T)
+    with pytest.raises(ValueError, match=r"theta: θ'1 = 10 rad .* outside the limits"):
+        step(np.array([10.0, 0, 0, 0, 0, 0]), T)
+    bad = T.copy()
+    bad[0, 0] += 1e-3
+    with pytest.raises(ValueError, match="pose must be a rigid transform"):
+        step(q, bad)
+    with pytest.raises(ValueError, match=r"pose must be a \(4, 4\) homogeneous matrix"):
+        step(q, T[:3])
+    with pytest.raises(TypeError, match="ViaPointSolver: robot must be"):
+        accel.ViaPointSolver(None)
+    with pytest.raises(ValueError, match="method"):
+        accel.ViaPointSolver(ROBOT, "newton")
+    # unsolved: NaN and the status, as solve_trajectory gives them
+    far = T.copy()
+    far[:3, 3] *= 100.0
+    theta, status = step(q, far)
+    assert status is ik.Status.UNREACHABLE and np.isnan(theta).all()
