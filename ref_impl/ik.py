@@ -17,7 +17,7 @@ import numpy as np
 
 from .jacobian import jacobian
 from .kinematics import axis_angle_matrix, forward_kinematics, gripper_matrix
-from .robot import Robot, as_joint_array, check_within_limits, real_array
+from .robot import Robot, as_joint_array, check_within_limits, real_array, real_scalar
 from .singularities import minimal_increment, singular_theta3_double_star, theta3_star_roots
 from .tolerances import (WRIST_DISTANCE_REL, COLLINEAR_RTOL, IK_TOL_MM, IK_TOL_RAD, POSE_DET_ATOL, POSE_ORTHO_ATOL,
                          ROTATION_LOG_NEAR_PI_COS, STEP_RTOL, guard_increment_bounds)
@@ -101,15 +101,14 @@ def _is_real(value: Any) -> bool:
 
 
 def _real(name: str, value: Any, unit: str) -> float:
-    if not _is_real(value):
-        raise TypeError(f"{name} must be a real number [{unit}], got {type(value).__name__} {value!r}")
-    return float(value)
+    return real_scalar(value, name, unit)
 
 
 def _check_positive(name: str, value: Any, unit: str = "") -> float:
     """A finite number > 0 (TypeError for a non-number, ValueError otherwise)."""
     if not _is_real(value):
         raise TypeError(f"{name} must be a positive number{f' [{unit}]' if unit else ''}, got {type(value).__name__}")
+    value = real_scalar(value, name, unit or "1")
     if not (math.isfinite(value) and value > 0):
         raise ValueError(f"{name} must be finite and > 0, got {value}")
     return float(value)

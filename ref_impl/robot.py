@@ -25,11 +25,21 @@ DH_THETA_OFFSET = (0.0, math.pi / 2, 0.0, 0.0, 0.0, 0.0)
 _NO_LIMITS = tuple((-math.pi, math.pi) for _ in range(N_JOINTS))
 
 
-def _finite_real(name: str, value: Any, unit: str = "mm") -> float:
-    """A real scalar (int, float or numpy scalar; not bool) as a finite float, else TypeError/ValueError."""
+def real_scalar(value: Any, name: str, unit: str) -> float:
+    """A real scalar (int, float or numpy scalar; not bool) as a float, ±inf and NaN kept; else
+    TypeError, or ValueError for an int beyond the float range, naming the argument."""
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
         raise TypeError(f"{name} must be a real number [{unit}], got {type(value).__name__} {value!r}")
-    value = float(value)
+    try:
+        return float(value)
+    except OverflowError:
+        raise ValueError(f"{name} must be finite [{unit}], got an integer of {int(value).bit_length()} bits, "
+                         "beyond the float range") from None
+
+
+def _finite_real(name: str, value: Any, unit: str = "mm") -> float:
+    """A real scalar (int, float or numpy scalar; not bool) as a finite float, else TypeError/ValueError."""
+    value = real_scalar(value, name, unit)
     if not math.isfinite(value):
         raise ValueError(f"{name} must be finite [{unit}], got {value}")
     return value

@@ -2,7 +2,6 @@
 "Garbage in, answer out"); a hypothesis fuzz test drives every public function with good and bad
 input.  Each case below was answered (or crashed elsewhere) before the validation was added."""
 import math
-import time
 import tracemalloc
 
 import numpy as np
@@ -152,14 +151,11 @@ def test_lin_refuses_too_many_via_points_at_once_without_allocating():
     T1 = _pose(Q0)
     T1[:3, 3] += 50.0
     tracemalloc.start()
-    t = time.perf_counter()
     with pytest.raises(ValueError, match="more than MAX_VIA_POINTS"):
         ik.lin_trajectory(ROBOT, Q0, T1, 250.0, 1e-9, frame="flange")     # 3.5·10⁸ via-points
-    elapsed = time.perf_counter() - t
     _, peak = tracemalloc.get_traced_memory()
     tracemalloc.stop()
     assert peak < 10 ** 6, f"allocated {peak} bytes before refusing"    # (n, 4, 4) would be 44 GB
-    del elapsed                                                         # speed is not asserted
 
 
 def test_lin_and_circ_accept_the_largest_allowed_count_and_refuse_one_more():
@@ -487,3 +483,10 @@ def test_a_pose_on_the_stretched_arm_is_reachable_within_rounding():
     radial = p4 - np.array([robot.l1, 0.0, robot.lambda1])
     out[:3, 3] += 1e-3 * radial / np.linalg.norm(radial)
     assert not ri.ik.wrist_centre_reachable(robot, out)[0]
+
+
+@pytest.mark.parametrize("option", ["tol_mm", "max_step", "damping", "gear_ratio", "sv_rtol"])
+def test_an_option_beyond_the_float_range_is_a_value_error_naming_it(option):
+    T = ri.forward_kinematics(ROBOT, np.zeros(6))[None]
+    with pytest.raises(ValueError, match=f"{option} must be finite .*beyond the float range"):
+        ik.solve_trajectory(ROBOT, np.zeros(6), T, **{option: 10**400})
