@@ -37,6 +37,7 @@ class Capability(enum.Enum):
     AUTODIFF = "⁶J₆ by automatic differentiation of its FK"
     IK = "analytic inverse kinematics (every branch)"
     URDF = "models read from a URDF"
+    PATH_IK = "IK along a path, warm-started, with the library's own singularity handling"
 
 
 @dataclass(frozen=True)
@@ -68,6 +69,64 @@ class Provider:
     @property
     def tolerance_note(self) -> str:
         return self.bounds.note
+
+
+@dataclass(frozen=True)
+class PathIKStep:
+    """One via-point of m paths solved by a `PathIK`: theta (m, 6) θ' [rad] (the library's answer,
+    also where it reports failure), success (m,) bool (the library's own verdict), iterations (m,)
+    int (0 for an analytic solver)."""
+
+    theta: np.ndarray
+    success: np.ndarray
+    iterations: np.ndarray
+
+
+@dataclass(frozen=True)
+class PathIK:
+    """A library's IK for a `Robot` with its own singularity handling, warm-started along a path
+    (`Capability.PATH_IK`; adapters with it have ``path_ik(robot, tol_mm, tol_rad) -> list[PathIK]``).
+
+    solve : (θ'prev (m, 6) [rad], T₆ (m, 4, 4) [mm] of frame 6) → `PathIKStep`: each of m paths'
+    next via-point from its previous solution, in θ' and mm (the adapter converts).  settings: the
+    library's constants as the reports print them; iterative: whether `iterations` means anything.
+    """
+
+    library: str
+    method: str
+    settings: str
+    iterative: bool
+    solve: Callable[[np.ndarray, np.ndarray], PathIKStep]
+
+
+def path_inputs(theta_prev, T6) -> tuple[np.ndarray, np.ndarray]:
+    """The entry gate of `PathIK.solve`: θ'prev (m, 6) [rad] and poses T₆ (m, 4, 4) [mm], float64,
+    finite, the same m ≥ 1.  TypeError / ValueError naming the argument."""
+    from ref_impl.robot import as_joint_array
+    theta = as_joint_array(theta_prev, "theta_prev")
+    if theta.ndim != 2 or len(theta) == 0:
+        raise ValueError(f"theta_prev must have shape (m, 6) [rad] with m ≥ 1, got {theta.shape}")
+    try:
+        T = np.asarray(T6, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"T6 must be a real array of shape (m, 4, 4) [mm], got {type(T6).__name__}") from exc
+    if T.shape != (len(theta), 4, 4):
+        raise ValueError(f"T6 must have shape ({len(theta)}, 4, 4) [mm] (one pose per row of theta_prev), got {T.shape}")
+    if not np.all(np.isfinite(T)):
+        raise ValueError("T6 must be finite")
+    return theta, T
+
+
+def path_tolerances(tol_mm, tol_rad) -> tuple[float, float]:
+    """The stopping tolerances handed to a `PathIK`: tol_mm [mm] and tol_rad [rad], finite and > 0."""
+    out = []
+    for name, value, unit in (("tol_mm", tol_mm, "mm"), ("tol_rad", tol_rad, "rad")):
+        if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+            raise TypeError(f"{name} must be a real number [{unit}], got {type(value).__name__} {value!r}")
+        if not (np.isfinite(value) and value > 0):
+            raise ValueError(f"{name} must be finite and > 0 [{unit}], got {value}")
+        out.append(float(value))
+    return out[0], out[1]
 
 
 @runtime_checkable

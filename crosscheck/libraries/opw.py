@@ -49,7 +49,7 @@ from ref_impl.tolerances import FK_ROT_ATOL
 
 from ..tolerances import float64_bounds
 from ..urdf import SerialChain
-from . import Capability, Provider
+from . import Capability, PathIK, PathIKStep, Provider, path_inputs, path_tolerances
 
 LIBRARY_NAME = "opw"
 VERSION = importlib.metadata.version("py-opw-kinematics")
@@ -196,7 +196,7 @@ class Opw:
     name = LIBRARY_NAME
     title = "OPW (py-opw-kinematics)"
     package = "py-opw-kinematics"
-    capabilities = frozenset({Capability.FK, Capability.IK})
+    capabilities = frozenset({Capability.FK, Capability.IK, Capability.PATH_IK})
 
     def version(self) -> str:
         return VERSION
@@ -218,5 +218,44 @@ class Opw:
         """`Capability.IK`: every analytic branch of poses T₆ (N, 4, 4) [mm] (`inverse_kinematics`)."""
         return inverse_kinematics(robot, T6)
 
+    def path_ik(self, robot: ri.Robot, tol_mm: float, tol_rad: float) -> list[PathIK]:
+        """`Capability.PATH_IK`: the analytic branch nearest the previous solution (`path_ik`)."""
+        return path_ik(robot, tol_mm, tol_rad)
+
 
 LIBRARY = Opw()
+
+
+# -- IK along a path: the analytic branch nearest the previous solution ----------------------------
+
+def nearest_continuation(theta_prev, branches: Branches) -> tuple[np.ndarray, np.ndarray]:
+    """Branch continuity: for each of m poses the existing branch nearest to θ'prev (m, 6) [rad] in
+    max_j |wrap(θ'branch − θ'prev)|, returned unwrapped next to θ'prev (θ'prev + wrap(difference),
+    so that a joint turning through ±π moves by its small step, not by 2π).  Returns (θ' (m, 6),
+    found (m,)): where no branch exists (the pose is out of reach) θ' is θ'prev and found False."""
+    theta_prev = as_joint_array(theta_prev, "theta_prev")
+    if branches.theta.shape != theta_prev.shape[:-1] + (N_BRANCHES, 6):
+        raise ValueError(f"branches {branches.theta.shape} must hold {N_BRANCHES} branches per row of "
+                         f"theta_prev {theta_prev.shape}")
+    diff = branches.theta - theta_prev[..., None, :]
+    diff = np.pi - np.mod(np.pi - diff, 2 * np.pi)                 # wrap to (−π, π]
+    dist = np.where(branches.exists, np.max(np.abs(np.nan_to_num(diff, nan=np.inf)), axis=-1), np.inf)
+    slot = np.argmin(dist, axis=-1)
+    found = np.isfinite(np.take_along_axis(dist, slot[..., None], axis=-1)[..., 0])
+    step = np.take_along_axis(diff, slot[..., None, None], axis=-2)[..., 0, :]
+    return np.where(found[..., None], theta_prev + np.nan_to_num(step), theta_prev), found
+
+
+def path_ik(robot: ri.Robot, tol_mm: float, tol_rad: float) -> list[PathIK]:
+    """`Capability.PATH_IK`: OPW's analytic branches with branch continuity (`nearest_continuation`).
+    The tolerances are not used (the solution is closed-form); they are accepted for the protocol."""
+    path_tolerances(tol_mm, tol_rad)
+    s = solver(robot)
+
+    def solve(theta_prev, T6) -> PathIKStep:
+        theta, T = path_inputs(theta_prev, T6)
+        q, found = nearest_continuation(theta, s.inverse(T))
+        return PathIKStep(q, found, np.zeros(len(theta), dtype=np.int64))
+
+    return [PathIK(LIBRARY_NAME, "analytic, nearest branch", "every analytic branch (Robot.reach), the one nearest "
+                   "the previous solution (max joint distance modulo 2π), joint limits not applied", False, solve)]

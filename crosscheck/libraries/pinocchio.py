@@ -15,7 +15,7 @@ import ref_impl as ri
 from ..tolerances import Bounds, float64_bounds
 from ..units import metres, pose_to_mm, twist_jacobian_to_mm
 from ..urdf import END_FRAME, SerialChain, urdf_from_robot
-from . import Capability, Provider
+from . import Capability, PathIK, PathIKStep, Provider, path_inputs, path_tolerances
 
 LIBRARY_NAME = "pinocchio"
 VERSION = pin.__version__
@@ -100,7 +100,7 @@ class Pinocchio:
     name = "pinocchio"
     title = "Pinocchio"
     package = "pin"
-    capabilities = frozenset({Capability.FK, Capability.JACOBIAN, Capability.URDF})
+    capabilities = frozenset({Capability.FK, Capability.JACOBIAN, Capability.URDF, Capability.PATH_IK})
 
     def version(self) -> str:
         return VERSION
@@ -118,9 +118,71 @@ class Pinocchio:
     def chain_providers(self, urdf_text: str, tip: str, chain: SerialChain) -> list[Provider]:
         return [_provider(model_from_urdf(urdf_text, tip, joints=chain.joint_names), float64_bounds(chain.reach_mm))]
 
+    def path_ik(self, robot: ri.Robot, tol_mm: float, tol_rad: float) -> list[PathIK]:
+        """`Capability.PATH_IK`: the CLIK of Pinocchio's inverse-kinematics example (`path_ik`)."""
+        return path_ik(robot, tol_mm, tol_rad)
+
 
 def _provider(m: Model, bounds: Bounds) -> Provider:
     return Provider(LIBRARY_NAME, m.path, lambda q: forward_kinematics(m, q), lambda q: jacobian(m, q), bounds)
 
 
 LIBRARY = Pinocchio()
+
+
+# -- IK along a path: the damped pseudo-inverse CLIK of Pinocchio's own example ---------------------
+
+#: The constants of Pinocchio's example examples/inverse-kinematics.py (stack-of-tasks/pinocchio,
+#: last changed in commit 5300ae46c689940dc0968655946837b517f684df): the loop stops when
+#: ‖log6(oMf⁻¹·oMdes)‖ < eps, gives up after IT_MAX iterations, steps q ← integrate(q, v·DT) with
+#: v = −Jᵀ(JJᵀ + damp·I)⁻¹ err and J = −Jlog6(iMd⁻¹)·J_local.  `eps` is replaced by the caller's
+#: tolerance (`path_ik`); DT, damp and IT_MAX are the example's.
+CLIK_IT_MAX = 1000
+CLIK_DT = 1e-1
+CLIK_DAMP = 1e-12
+CLIK_EPS = 1e-4
+
+
+def clik(m: Model, q0: np.ndarray, T6_mm: np.ndarray, eps: float = CLIK_EPS, it_max: int = CLIK_IT_MAX,
+         dt: float = CLIK_DT, damp: float = CLIK_DAMP) -> tuple[np.ndarray, bool, int]:
+    """Pinocchio's inverse-kinematics example for the frame of `m` (frame 6, LOCAL): from q0 (nq,)
+    [rad] to the pose T6_mm (4, 4) [mm]; returns (q, success, iterations).  The error and the
+    Jacobian are in frame 6, as the example's are in the joint frame."""
+    Tm = np.array(T6_mm, dtype=np.float64)
+    Tm[:3, 3] = metres(Tm[:3, 3])
+    oMdes = pin.SE3(Tm[:3, :3], Tm[:3, 3])
+    q = np.array(q0, dtype=np.float64)
+    eye = np.eye(6)
+    i = 0
+    while True:
+        pin.forwardKinematics(m.model, m.data, q)
+        pin.updateFramePlacement(m.model, m.data, m.frame_id)
+        iMd = m.data.oMf[m.frame_id].actInv(oMdes)
+        err = pin.log(iMd).vector                                  # in frame 6
+        if np.linalg.norm(err) < eps:
+            return q, True, i
+        if i >= it_max:
+            return q, False, i
+        J = pin.computeFrameJacobian(m.model, m.data, q, m.frame_id, pin.LOCAL)
+        J = -pin.Jlog6(iMd.inverse()) @ J
+        v = -J.T @ np.linalg.solve(J @ J.T + damp * eye, err)
+        q = pin.integrate(m.model, q, v * dt)
+        i += 1
+
+
+def path_ik(robot: ri.Robot, tol_mm: float, tol_rad: float) -> list[PathIK]:
+    """`Capability.PATH_IK`: the example's CLIK on the DH model, eps = min(tol_mm [→ m], tol_rad)
+    (‖log6‖ < eps bounds both the translation, to first order, and the rotation)."""
+    tol_mm, tol_rad = path_tolerances(tol_mm, tol_rad)
+    m = model_from_dh(robot)
+    eps = min(float(metres(tol_mm)), tol_rad)
+
+    def solve(theta_prev, T6) -> PathIKStep:
+        theta, T = path_inputs(theta_prev, T6)
+        out = [clik(m, q, Tk, eps=eps) for q, Tk in zip(theta, T)]
+        return PathIKStep(np.array([o[0] for o in out]), np.array([o[1] for o in out]),
+                          np.array([o[2] for o in out], dtype=np.int64))
+
+    settings = (f"damped pseudo-inverse of Pinocchio's examples/inverse-kinematics.py: damp = {CLIK_DAMP:g}, "
+                f"DT = {CLIK_DT:g}, IT_MAX = {CLIK_IT_MAX}, ‖log6‖ < {eps:.2g} (the example's eps = {CLIK_EPS:g})")
+    return [PathIK(LIBRARY_NAME, "CLIK", settings, True, solve)]

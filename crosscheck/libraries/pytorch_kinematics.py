@@ -23,7 +23,7 @@ import ref_impl as ri
 from ..tolerances import Bounds, float32_origin_bounds, float64_bounds
 from ..units import metres, pose_to_mm, twist_jacobian_to_mm
 from ..urdf import END_FRAME, SerialChain, parse_serial_chain, urdf_from_robot
-from . import Capability, Provider
+from . import Capability, PathIK, PathIKStep, Provider, path_inputs, path_tolerances
 
 LIBRARY_NAME = "pytorch_kinematics"
 #: What the URDF parser printed, by end link (unknown tags it skips), kept rather than shown.
@@ -167,7 +167,8 @@ class PytorchKinematics:
     name = LIBRARY_NAME
     title = "pytorch-kinematics"
     package = "pytorch-kinematics"
-    capabilities = frozenset({Capability.FK, Capability.JACOBIAN, Capability.AUTODIFF, Capability.URDF})
+    capabilities = frozenset({Capability.FK, Capability.JACOBIAN, Capability.AUTODIFF, Capability.URDF,
+                              Capability.PATH_IK})
 
     def version(self) -> str:
         return VERSION
@@ -189,6 +190,10 @@ class PytorchKinematics:
         return _providers(chains, float64_bounds(chain.reach_mm),
                           float32_origin_bounds(chain.rpy, chain.xyz, chain.reach_mm))
 
+    def path_ik(self, robot: ri.Robot, tol_mm: float, tol_rad: float) -> list[PathIK]:
+        """`Capability.PATH_IK`: the library's `PseudoInverseIK`, warm-started (`path_ik`)."""
+        return path_ik(robot, tol_mm, tol_rad)
+
 
 def _providers(chains: list[Chain], f64: Bounds, f32: Bounds) -> list[Provider]:
     """Per chain its `jacobian()` and the autodiff Jacobian; URDF-parsed chains get the float32 bound."""
@@ -202,3 +207,42 @@ def _providers(chains: list[Chain], f64: Bounds, f32: Bounds) -> list[Provider]:
 
 
 LIBRARY = PytorchKinematics()
+
+
+# -- IK along a path: the library's PseudoInverseIK ------------------------------------------------
+
+def path_ik(robot: ri.Robot, tol_mm: float, tol_rad: float) -> list[PathIK]:
+    """`Capability.PATH_IK`: `pytorch_kinematics.PseudoInverseIK` on the exact float64 chain with
+    the library's defaults (pytorch-kinematics 0.10: max_iterations 50, lr 1, regularlization 1e-9
+    added to JJᵀ, lm_damping 0.1·‖dx‖², early_stopping_no_improvement "any" with patience 2; the
+    chain has no joint limits, so `enforce_joint_limits` does nothing), pos_tolerance = tol_mm [→ m],
+    rot_tolerance = tol_rad.
+
+    Warm start: one retry per problem (num_retries 1), its initial configuration the previous
+    solution: built with retry_configs (1, 6), then `initial_config` set to (m, 1, 6), the
+    per-problem shape its `solve` accepts ("initial_config must have shape (M, num_retries, DOF)").
+    The m problems of one call share the iteration loop (it runs until none remains), so a problem
+    that stalls keeps being stepped while another is still converging: a batch property of the
+    library, reported as it is."""
+    tol_mm, tol_rad = path_tolerances(tol_mm, tol_rad)
+    c = chain_exact(robot)
+    pos_tol = float(metres(tol_mm))
+
+    def solve(theta_prev, T6) -> PathIKStep:
+        theta, T = path_inputs(theta_prev, T6)
+        M = T.copy()
+        M[:, :3, 3] = metres(M[:, :3, 3])
+        with torch.no_grad(), _threads():
+            q0 = torch.as_tensor(theta, dtype=DTYPE)
+            solver = pk.PseudoInverseIK(c.chain, retry_configs=q0[:1].clone(), pos_tolerance=pos_tol,
+                                        rot_tolerance=tol_rad)
+            solver.initial_config = q0.reshape(len(theta), 1, 6).clone()
+            sol = solver.solve(pk.Transform3d(matrix=torch.as_tensor(M, dtype=DTYPE), dtype=DTYPE))
+            q = sol.solutions[:, 0, :].numpy().astype(np.float64)
+            ok = sol.converged[:, 0].numpy().astype(bool)
+        return PathIKStep(q, ok, np.full(len(theta), int(sol.iterations), dtype=np.int64))
+
+    settings = ("PseudoInverseIK, the library's defaults (50 iterations, lr 1, regularisation 1e-9, "
+                f"lm_damping 0.1·‖dx‖²), pos_tolerance {pos_tol:.2g} m, rot_tolerance {tol_rad:.2g} rad, "
+                "one retry warm-started from the previous solution")
+    return [PathIK(LIBRARY_NAME, "PseudoInverseIK", settings, True, solve)]

@@ -30,7 +30,7 @@ from ref_impl.robot import as_joint_array, require_robot
 from ..tolerances import Bounds, float64_bounds
 from ..units import MM_PER_M, metres, pose_to_mm, twist_jacobian_to_mm
 from ..urdf import SerialChain
-from . import Capability, Provider
+from . import Capability, PathIK, PathIKStep, Provider, path_inputs, path_tolerances
 
 LIBRARY_NAME = "rtb"
 VERSION = importlib.metadata.version("roboticstoolbox-python")
@@ -114,7 +114,7 @@ class RoboticsToolbox:
     name = LIBRARY_NAME
     title = "Robotics Toolbox"
     package = "roboticstoolbox-python"
-    capabilities = frozenset({Capability.FK, Capability.JACOBIAN})
+    capabilities = frozenset({Capability.FK, Capability.JACOBIAN, Capability.PATH_IK})
 
     def version(self) -> str:
         return VERSION
@@ -132,6 +132,10 @@ class RoboticsToolbox:
     def chain_providers(self, urdf_text: str, tip: str, chain: SerialChain) -> list[Provider]:
         return []           # the toolbox reads URDF files with their meshes; the adapter builds DH models only
 
+    def path_ik(self, robot: ri.Robot, tol_mm: float, tol_rad: float) -> list[PathIK]:
+        """`Capability.PATH_IK`: `ikine_LM` with Chan's, Wampler's and Sugihara's damping (`path_ik`)."""
+        return path_ik(robot, tol_mm, tol_rad)
+
 
 def _provider(m: Model, bounds: Bounds) -> Provider:
     return Provider(LIBRARY_NAME, f"{m.path}/jacobe", lambda q: forward_kinematics(m, q), lambda q: jacobe(m, q),
@@ -139,3 +143,46 @@ def _provider(m: Model, bounds: Bounds) -> Provider:
 
 
 LIBRARY = RoboticsToolbox()
+
+
+# -- IK along a path: ikine_LM with Chan's, Wampler's and Sugihara's damping ------------------------
+
+#: The damping gain k of each `ikine_LM` method: the toolbox's own guide in the `ikine_LM` docstring
+#: ("chan, k = 1.0 - 0.01, wampler, k = 0.01 - 0.0001, and sugihara, k = 0.1 - 0.0001"), the upper
+#: end of each range.  (Its signature's single default k = 1.0 is meant for Chan: with it Wampler's
+#: and Sugihara's damping stop every via-point of a regular LIN after 100 searches, measured.)
+LM_GAINS = {"chan": 1.0, "wampler": 0.01, "sugihara": 0.1}
+#: The toolbox's defaults kept: iterations per search, searches (random restarts), joint limits
+#: enforced (a converged solution outside qlim starts a new search), a fixed RNG seed so that the
+#: restarts are reproducible.
+LM_ILIMIT = 30
+LM_SLIMIT = 100
+LM_SEED = 0
+
+
+def path_ik(robot: ri.Robot, tol_mm: float, tol_rad: float) -> list[PathIK]:
+    """`Capability.PATH_IK`: `ETS.ikine_LM` of the DH model's ETS, one `PathIK` per method
+    (`LM_GAINS`), q0 the previous solution, tol on E = ½|e|² (e the angle-axis error, m and rad)
+    set to ½·min(tol_mm [→ m], tol_rad)², so that E < tol bounds both errors by the tolerances."""
+    tol_mm, tol_rad = path_tolerances(tol_mm, tol_rad)
+    ets = dh_robot(robot).ets()
+    tol_E = 0.5 * min(float(metres(tol_mm)), tol_rad) ** 2
+    out = []
+    for method, k in LM_GAINS.items():
+        def solve(theta_prev, T6, method=method, k=k) -> PathIKStep:
+            theta, T = path_inputs(theta_prev, T6)
+            M = T.copy()
+            M[:, :3, 3] = metres(M[:, :3, 3])
+            q, ok, it = [], [], []
+            for q0, Tk in zip(theta, M):
+                sol = ets.ikine_LM(Tk, q0=q0, ilimit=LM_ILIMIT, slimit=LM_SLIMIT, tol=tol_E, seed=LM_SEED,
+                                   k=k, method=method)
+                q.append(np.asarray(sol.q, dtype=np.float64))
+                ok.append(bool(sol.success))
+                it.append(int(sol.iterations))
+            return PathIKStep(np.array(q), np.array(ok), np.array(it, dtype=np.int64))
+
+        settings = (f"ikine_LM method {method!r}, k = {k:g}, ilimit {LM_ILIMIT}, slimit {LM_SLIMIT} (random "
+                    f"restarts, seed {LM_SEED}), joint limits enforced, E = ½|e|² < {tol_E:.2g}")
+        out.append(PathIK(LIBRARY_NAME, f"ikine_LM {method}", settings, True, solve))
+    return out
