@@ -147,16 +147,23 @@ LIBRARY = RoboticsToolbox()
 
 # -- IK along a path: ikine_LM with Chan's, Wampler's and Sugihara's damping ------------------------
 
-#: The damping gain k of each `ikine_LM` method: the toolbox's own guide in the `ikine_LM` docstring
-#: ("chan, k = 1.0 - 0.01, wampler, k = 0.01 - 0.0001, and sugihara, k = 0.1 - 0.0001"), the upper
-#: end of each range.  (Its signature's single default k = 1.0 is meant for Chan: with it Wampler's
-#: and Sugihara's damping stop every via-point of a regular LIN after 100 searches, measured.)
-LM_GAINS = {"chan": 1.0, "wampler": 0.01, "sugihara": 0.1}
-#: The toolbox's defaults kept: iterations per search, searches (random restarts), joint limits
-#: enforced (a converged solution outside qlim starts a new search), a fixed RNG seed so that the
-#: restarts are reproducible.
+#: The damping gain k of each `ikine_LM` method, within the toolbox's own guide in the `ikine_LM`
+#: docstring ("chan, k = 1.0 - 0.01, wampler, k = 0.01 - 0.0001, and sugihara, k = 0.1 - 0.0001"):
+#: Chan at its default 1.0; Wampler and Sugihara at 10⁻³, inside their ranges, because at the
+#: tolerance handed to them (½|e|² < ½·10⁻¹⁸) the upper ends need up to 629 iterations (Wampler 0.01)
+#: or stop regular LINs after every search (Sugihara 0.1), measured on the catalogue's random LINs,
+#: and the signature's single default k = 1.0 stops every via-point of a regular LIN for both.
+LM_GAINS = {"chan": 1.0, "wampler": 1e-3, "sugihara": 1e-3}
+#: Iterations per search: the toolbox's default.
 LM_ILIMIT = 30
-LM_SLIMIT = 100
+#: Searches per via-point (the first from the previous solution, then random restarts): 10, not the
+#: toolbox's 100, for the report's CPU budget (a failing via-point costs slimit·ilimit iterations,
+#: 38 s against 7 s for the catalogue).  Measured on every catalogue window: the two give the same
+#: records except three wrist windows of abb_irb4600_60_205 by Sugihara, where a restart after the
+#: 10th succeeds (so there 100 searches pass the via-point that 10 stop at).
+LM_SLIMIT = 10
+#: Joint limits enforced (the default: a converged solution outside qlim starts a new search), and
+#: a fixed seed for the restarts, so that they are reproducible.
 LM_SEED = 0
 
 
