@@ -615,6 +615,19 @@ def _proofs_report(result, out_dir: Path) -> Report:
     return Report("proofs.md", *render_proofs(result), result.failures)
 
 
+def _build_ik_peers():
+    from . import ik_peers
+    return ik_peers.build_ik_peers()
+
+
+def _ik_peers_report(result, out_dir: Path) -> Report:
+    from . import ik_peers
+    figs = {rp.robot.name: ik_peers.speed_plot(rp, out_dir / "figures" / f"ik_peers_{rp.robot.name}.png")
+            for rp in result.robots}
+    text = GENERATED + ik_peers.render_ik_peers(result, figs) + "\n" + environment_block(result.seed)
+    return Report("ik_peers.md", text, ik_peers.verdict(result), tuple(str(f) for f in result.failures))
+
+
 def _build_accuracy():
     from . import accuracy
     return accuracy.build_accuracy(ri.IRB1400)
@@ -641,6 +654,7 @@ REPORTS: dict[str, Maker] = {
     "accuracy": Maker(_build_accuracy, _accuracy_report),
     "singularities": Maker(build_singularities, _singularities_report),
     "ik": Maker(build_ik, _ik_report),
+    "ik_peers": Maker(_build_ik_peers, _ik_peers_report),
     "robots": Maker(build_robots, _robots_report),
 }
 
