@@ -40,7 +40,7 @@ import numpy as np
 import ref_impl as ri
 from ref_impl import accel, ik
 from ref_impl.robot import require_robot
-from ref_impl.tolerances import fk_atol_mm
+from ref_impl.tolerances import FK_ROT_ATOL, fk_atol_mm
 
 from . import ik_scenarios as sc
 from . import libraries as lib
@@ -81,6 +81,13 @@ def peer_claim_atol_mm(robot: ri.Robot) -> float:
     ½|e|² exactly, pytorch-kinematics' translation exactly) plus TOL_RAD·reach for the rotation part
     of log6's translation; ×2 for the first-order terms; plus the two FKs' rounding."""
     return 2 * (TOL_MM + TOL_RAD * robot.reach_mm) + 2 * fk_atol_mm(robot)
+
+
+def peer_claim_atol_rad() -> float:
+    """How far our FK may turn a peer's claimed solution from the pose [rad]: its own TOL_RAD, ×2 for
+    the first-order terms of its rotation error (log6, angle-axis, quaternion), plus both FKs'
+    rotation rounding."""
+    return 2 * TOL_RAD + 2 * FK_ROT_ATOL
 
 
 def gripper_budget_mm(robot: ri.Robot) -> float:
