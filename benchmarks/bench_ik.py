@@ -6,6 +6,13 @@ speed goals of issue 15 checked against them (reported, never asserted).
 
     nice .venv/bin/python benchmarks/bench_ik.py [--repeat 7] [--agreement]
 
+--peers writes a second section (its own markers): time per via-point of our methods and of the
+peers (crosscheck.ik_peers: Pinocchio's example CLIK, pytorch-kinematics PseudoInverseIK, Robotics
+Toolbox ikine_LM Chan/Wampler/Sugihara, OPW with branch continuity) on the same singular LINs of
+every catalogue robot that reports/ik_peers.md judges (the report itself has no timings):
+
+    nice .venv/bin/python benchmarks/bench_ik.py --peers [--peers-repeat 3]
+
 --agreement adds how closely the compiled solver follows the NumPy reference over every IK scenario
 of every catalogue robot and seeded random LINs (tests/test_accel_ik.py's comparison, run for its
 figures: a few minutes, the NumPy reference being the slow part).
@@ -37,6 +44,7 @@ from ref_impl import accel, ik
 
 OUT = Path(__file__).resolve().parent / "results.md"
 BEGIN, END = "<!-- bench_ik:begin -->", "<!-- bench_ik:end -->"
+PEERS_BEGIN, PEERS_END = "<!-- bench_ik_peers:begin -->", "<!-- bench_ik_peers:end -->"
 ROBOT = ri.IRB1400
 SEED = 20261215
 #: LIN parameters of Section 5's scenarios: 250 mm/s at a 4 ms step, 1 mm between via-points.
@@ -322,12 +330,96 @@ def render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, load,
     return "\n".join(lines) + "\n"
 
 
-def write_section(text: str, out: Path = OUT) -> None:
+@dataclass
+class PeerTime:
+    """One method on one robot's singular windows: via-points attempted (solved, plus the one each
+    stopped window stopped at) and the median time of solving them all [s]."""
+
+    robot: str
+    method: str
+    family: str
+    attempted: int
+    solved: int
+    seconds: float
+
+    @property
+    def per_via_point(self) -> float:
+        return self.seconds / self.attempted
+
+
+def peer_rows(repeat: int) -> list[PeerTime]:
+    """Every method of crosscheck.ik_peers on every catalogue robot's windows on and beside the loci
+    (HOME, FROM, THROUGH, BESIDE: the report's windows without the random ones), solver calls only
+    (no metrics), median of `repeat` runs."""
+    from crosscheck import ik_peers as P
+    from crosscheck import ik_scenarios as sc
+    out = []
+    for robot in ri.robots.catalogue().values():
+        ws = [w for w in P.windows(robot) if w.kind is not sc.ScenarioKind.RANDOM]
+        for label in P.OUR_METHODS:
+            res = P.run_ours(robot, ws, label)
+            solved = sum(int(sum(ik.Status(x).solved for x in r.status)) for r in res)
+            attempted = solved + sum(not r.success for r in res)
+            t = statistics.median(_timed(lambda: P.run_ours(robot, ws, label)) for _ in range(repeat))
+            out.append(PeerTime(robot.name, label, "ours", attempted, solved, t))
+        for peer in P.peers(robot):
+            theta, _, stopped = P.run_peer(ws, peer)
+            solved = sum(int(np.sum(~np.isnan(th[:, 0]))) for th in theta)
+            attempted = solved + sum(s is not None for s in stopped)
+            t = statistics.median(_timed(lambda: P.run_peer(ws, peer)) for _ in range(repeat))
+            out.append(PeerTime(robot.name, peer.method, peer.library, attempted, solved, t))
+    return out
+
+
+def _timed(fn) -> float:
+    t = time.perf_counter()
+    fn()
+    return time.perf_counter() - t
+
+
+def render_peers(rows: list[PeerTime], pin_t: float, load, repeat: int) -> str:
+    methods = list(dict.fromkeys(r.method for r in rows))
+    robots = list(dict.fromkeys(r.robot for r in rows))
+    fam = {r.method: r.family for r in rows}
+    by = {(r.robot, r.method): r for r in rows}
+    total = {m: (sum(r.seconds for r in rows if r.method == m), sum(r.attempted for r in rows if r.method == m),
+                 sum(r.solved for r in rows if r.method == m)) for m in methods}
+    g = total["guarded"][0] / total["guarded"][1]
+    name = lambda m: m if fam[m] == "ours" else f"{m} ({fam[m]})"
+    lines = [PEERS_BEGIN, "", "# Benchmark: the singular-LIN benchmark, time per via-point (benchmarks/bench_ik.py --peers)", "",
+             "The windows of reports/ik_peers.md on and beside the loci (the singular home, from, through and 1 mm "
+             "beside each reachable zero; not the random LINs) of every catalogue robot, each method warm-started "
+             "along them with its own singularity handling and our tolerances (crosscheck.ik_peers); solver calls "
+             "only, the records' metrics not included. A via-point is attempted when solved or where the LIN stops "
+             "(a failing via-point costs the most: iteration caps, restarts). Ours run one compiled call per window, so "
+             "a method that stops early spreads a call's fixed cost (about 20 µs) over fewer via-points (plain, DLS); "
+             "PseudoInverseIK solves the windows' k-th via-points in one batched call, the others loop in Python "
+             "over the windows. Median of "
+             f"{repeat} runs, wall clock; Python {platform.python_version()}, numpy {np.__version__}, numba "
+             f"{numba.__version__}, pin {pin.__version__}. **Shared machine** (2 cores, 7 agents, `nice` {os.nice(0)}, "
+             f"load {load[0]:.2f} before, {load[1]:.2f} after): read the ratios.", "",
+             "## All robots", "",
+             "| method | via-points attempted (solved) | µs per via-point | / guarded | / one Pinocchio "
+             "`computeFrameJacobian` call |", "|---|---|---|---|---|"]
+    for m in methods:
+        sec, att, sol = total[m]
+        lines.append(f"| {name(m)} | {att} ({sol}) | {sec / att * 1e6:.1f} | {sec / att / g:.2f} | "
+                     f"{sec / att / pin_t:.1f} |")
+    lines += ["", f"One Pinocchio `computeFrameJacobian` (LOCAL) call from Python, same run: {pin_t * 1e6:.2f} µs.", "",
+              "## Per robot: µs per via-point (via-points attempted)", "",
+              "| robot | " + " | ".join(name(m) for m in methods) + " |", "|---" * (len(methods) + 1) + "|"]
+    for rb in robots:
+        lines.append(f"| {rb} | " + " | ".join(f"{by[rb, m].per_via_point * 1e6:.0f} ({by[rb, m].attempted})"
+                                              for m in methods) + " |")
+    return "\n".join(lines + ["", PEERS_END]) + "\n"
+
+
+def write_section(text: str, out: Path = OUT, begin: str = BEGIN, end: str = END) -> None:
     """Replace this benchmark's marked section of `out` (append it if absent), keep the rest."""
     old = out.read_text(encoding="utf-8") if out.exists() else ""
-    if BEGIN in old and END in old:
-        head, rest = old.split(BEGIN, 1)
-        tail = rest.split(END, 1)[1].lstrip("\n")
+    if begin in old and end in old:
+        head, rest = old.split(begin, 1)
+        tail = rest.split(end, 1)[1].lstrip("\n")
         new = head + text + ("\n" + tail if tail else "")
     else:
         new = old.rstrip("\n") + ("\n\n" if old else "") + text
@@ -339,7 +431,21 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=7)
     parser.add_argument("--out", type=Path, default=OUT, help="the results file (default benchmarks/results.md)")
     parser.add_argument("--agreement", action="store_true", help="add the compiled/NumPy agreement (minutes)")
+    parser.add_argument("--peers", action="store_true",
+                        help="only the singular-LIN benchmark against the peers (its own section; about a minute per repeat)")
+    parser.add_argument("--peers-repeat", type=int, default=3)
     args = parser.parse_args()
+    if args.peers:
+        from crosscheck.libraries.pytorch_kinematics import TORCH_THREADS   # the adapter pins torch to it
+        load0 = os.getloadavg()[0]
+        accel.solve_trajectory(ROBOT, *regular_lin(np.random.default_rng(SEED)))   # compile outside the timing
+        pin_t = pinocchio_call(np.random.default_rng(SEED), args.repeat)
+        rows = peer_rows(args.peers_repeat)
+        text = render_peers(rows, pin_t, (load0, os.getloadavg()[0]), args.peers_repeat)
+        text = text.replace("(crosscheck.ik_peers);", f"(crosscheck.ik_peers; torch on {TORCH_THREADS} thread);")
+        print(text)
+        write_section(text, args.out, PEERS_BEGIN, PEERS_END)
+        return
     repeat = args.repeat
     load0 = os.getloadavg()[0]
     rng = np.random.default_rng(SEED)

@@ -267,14 +267,21 @@ def _record(robot: ri.Robot, w: Window, family: str, method: str, theta: np.ndar
                       w.singular, n, iterative, its, grip, pos, step, ratio, guard_fired)
 
 
-def solve_ours(robot: ri.Robot, ws: Iterable[Window], label: str) -> list[PeerRecord]:
-    """Every window by one of `OUR_METHODS` (compiled), one record each."""
+def run_ours(robot: ri.Robot, ws: Iterable[Window], label: str) -> list[ik.TrajectoryResult]:
+    """Every window by one of `OUR_METHODS` (compiled), the solver's results only (what
+    benchmarks/bench_ik.py times)."""
     if label not in OUR_METHODS:
         raise ValueError(f"label must be one of {', '.join(OUR_METHODS)}, got {label!r}")
     method, opts = OUR_METHODS[label]
+    return [accel.solve_trajectory(robot, w.theta_start, w.poses, method=method, check_limits=w.check_limits, **opts)
+            for w in ws]
+
+
+def solve_ours(robot: ri.Robot, ws: Iterable[Window], label: str) -> list[PeerRecord]:
+    """Every window by one of `OUR_METHODS` (compiled), one record each."""
+    ws = list(ws)
     out = []
-    for w in ws:
-        res = accel.solve_trajectory(robot, w.theta_start, w.poses, method=method, check_limits=w.check_limits, **opts)
+    for w, res in zip(ws, run_ours(robot, ws, label)):
         ok = np.array([ik.Status(s).solved for s in res.status])
         theta = np.where(ok[:, None], res.theta, math.nan)
         stopped = None if ok.all() else int(np.argmin(ok))
@@ -283,9 +290,10 @@ def solve_ours(robot: ri.Robot, ws: Iterable[Window], label: str) -> list[PeerRe
     return out
 
 
-def solve_peer(robot: ri.Robot, ws: Iterable[Window], peer: lib.PathIK) -> list[PeerRecord]:
+def run_peer(ws: Iterable[Window], peer: lib.PathIK) -> tuple[list[np.ndarray], list[np.ndarray], list[int | None]]:
     """Every window by one peer's `PathIK`, the windows' via-point k solved together (one call per k,
-    each window from its own previous solution); a window stops at its first reported failure."""
+    each window from its own previous solution); a window stops at its first reported failure.
+    Returns per window θ' (n, 6) (NaN from the stop on), iterations (n,) and the stop (or None)."""
     if not isinstance(peer, lib.PathIK):
         raise TypeError(f"peer must be a libraries.PathIK, got {type(peer).__name__}")
     ws = list(ws)
@@ -306,6 +314,13 @@ def solve_peer(robot: ri.Robot, ws: Iterable[Window], peer: lib.PathIK) -> list[
                 prev[i] = step.theta[j]
             else:
                 stopped[i] = k
+    return theta, its, stopped
+
+
+def solve_peer(robot: ri.Robot, ws: Iterable[Window], peer: lib.PathIK) -> list[PeerRecord]:
+    """Every window by one peer (`run_peer`), one record each."""
+    ws = list(ws)
+    theta, its, stopped = run_peer(ws, peer)
     return [_record(robot, w, peer.library, peer.method, theta[i], its[i], stopped[i], peer.iterative)
             for i, w in enumerate(ws)]
 

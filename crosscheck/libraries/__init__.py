@@ -12,6 +12,11 @@ and row order → ⁶J₆'s [dx, dy, dz, dφx, dφy, dφz] of frame 6, its joint
     >>> libraries.get("pinocchio").providers(robot)
 
 Adding a library = one module here, one line in `REGISTRY`, one test file.
+
+A capability beyond the protocol comes with one method on the adapters that have it: `Capability.IK`
+``inverse_kinematics(robot, T6)`` (OPW), `Capability.PATH_IK` ``path_ik(robot, tol_mm, tol_rad)`` →
+list[`PathIK`] (the library's IK warm-started along a path with its own singularity handling,
+crosscheck.ik_peers).
 """
 from __future__ import annotations
 

@@ -2,6 +2,8 @@
 
 Conventions converted here, once: Pinocchio works in metres; its LOCAL frame Jacobian at the
 frame-6 origin has rows [v; ω] in frame 6, which is ⁶J₆ once v is in mm (`units`).
+`Capability.PATH_IK`: the damped pseudo-inverse CLIK of Pinocchio's own example
+examples/inverse-kinematics.py (`clik`, its constants `CLIK_*`), on the DH model (q = θ').
 """
 from __future__ import annotations
 
@@ -145,9 +147,12 @@ CLIK_EPS = 1e-4
 
 def clik(m: Model, q0: np.ndarray, T6_mm: np.ndarray, eps: float = CLIK_EPS, it_max: int = CLIK_IT_MAX,
          dt: float = CLIK_DT, damp: float = CLIK_DAMP) -> tuple[np.ndarray, bool, int]:
-    """Pinocchio's inverse-kinematics example for the frame of `m` (frame 6, LOCAL): from q0 (nq,)
-    [rad] to the pose T6_mm (4, 4) [mm]; returns (q, success, iterations).  The error and the
-    Jacobian are in frame 6, as the example's are in the joint frame."""
+    """Pinocchio's inverse-kinematics example (stack-of-tasks/pinocchio examples/inverse-kinematics.py:
+    eps = 1e-4, IT_MAX = 1000, DT = 1e-1, damp = 1e-12) for the frame of `m` (frame 6, LOCAL): from
+    q0 (nq,) [rad] to the pose T6_mm (4, 4) [mm]; returns (q, success, iterations).  Each iteration:
+    iMd = oMf⁻¹·oMdes, err = log6(iMd) (m, rad), J = −Jlog6(iMd⁻¹)·J_LOCAL,
+    v = −Jᵀ(JJᵀ + damp·I)⁻¹ err, q ← integrate(q, v·DT); success when ‖err‖ < eps.  The error and
+    the Jacobian are in frame 6, as the example's are in the joint frame."""
     Tm = np.array(T6_mm, dtype=np.float64)
     Tm[:3, 3] = metres(Tm[:3, 3])
     oMdes = pin.SE3(Tm[:3, :3], Tm[:3, 3])

@@ -7,6 +7,7 @@ Known limitation, measured not hidden: pytorch-kinematics 0.10 parses URDF origi
 (`urdf.py`: `torch.tensor(origin.rpy, dtype=torch.float32)`, and `Transform3d(pos=xyz)` in float32),
 so a chain built from a URDF keeps rounded joint origins after `.to(torch.float64)`.
 `chain_exact` builds the chain from its Frame/Joint classes in float64 instead.
+`Capability.PATH_IK`: the library's `PseudoInverseIK` on `chain_exact`, warm-started (`path_ik`).
 """
 from __future__ import annotations
 

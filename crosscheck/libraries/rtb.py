@@ -14,6 +14,8 @@ Conventions converted here, once: the toolbox works in SI units, so the model is
 end-effector frame, which is ⁶J₆; `jacob0` has them in the base frame, ⁰J = diag(R₆, R₆) ⁶J₆;
 `manipulability` is |det ⁰J| = |det ⁶J₆| (its square case, an LU determinant) in m³, returned in mm³.
 Never touches `robot_descriptions` (the toolbox's downloading model loader).
+`Capability.PATH_IK`: `ETS.ikine_LM` with Chan's, Wampler's and Sugihara's damping (`path_ik`),
+poses converted to metres, q = θ'.
 """
 from __future__ import annotations
 
