@@ -392,7 +392,7 @@ def render_peers(rows: list[PeerTime], pin_t: float, load, repeat: int) -> str:
              "along them with its own singularity handling and our tolerances (crosscheck.ik_peers); solver calls "
              "only, the records' metrics not included. A via-point is attempted when solved or where the LIN stops "
              "(a failing via-point costs the most: iteration caps, restarts). Ours run one compiled call per window, so "
-             "a method that stops early spreads a call's fixed cost (about 20 µs) over fewer via-points (plain, DLS); "
+             "a method that stops early spreads a call's fixed cost (the References table above) over fewer via-points (plain, DLS); "
              "PseudoInverseIK solves the windows' k-th via-points in one batched call, the others loop in Python "
              "over the windows. Median of "
              f"{repeat} runs, wall clock; Python {platform.python_version()}, numpy {np.__version__}, numba "
