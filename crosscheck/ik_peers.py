@@ -490,6 +490,10 @@ def _µm(mm: float) -> str:
     return "—" if math.isnan(mm) else f"{mm * 1e3:.3g}"
 
 
+def _g(x: float, digits: int = 2) -> str:
+    return "—" if math.isnan(x) else f"{x:.{digits}g}"
+
+
 def _place(w_or_r) -> str:
     """The locus group of a window: "home", "wrist", "elbow", "shoulder" or "random"."""
     if w_or_r.kind is sc.ScenarioKind.HOME:
@@ -531,7 +535,7 @@ def _summary_rows(result: PeersResult) -> list[str]:
         it = f"{its.mean():.1f} / {its.max()}" if its.size else "— (analytic)"
         rows.append(f"| {_label(m, fam[m])} | {len(done)} of {len(sing)} | {sum(r.success for r in beside)} of "
                     f"{len(beside)} | {sum(r.success for r in rnd)} of {len(rnd)} | {_µm(grip)} | {within} of "
-                    f"{len(done)} | {step:.3g} | {speed:.3g} | {it} |")
+                    f"{len(done)} | {_g(step, 3)} | {_g(speed, 3)} | {it} |")
     return rows
 
 
@@ -601,7 +605,8 @@ def _robot_section(rp: RobotPeers, figure: str | None, fam: dict[str, str]) -> s
         speed = max((r.max_speed_ratio for r in recs if r.solved), default=math.nan)
         its = np.concatenate([r.iterations[r.iterations >= 0] for r in recs]) if recs[0].iterative else np.array([])
         it = f"{its.mean():.1f} / {its.max()}" if its.size else "—"
-        agg.append(f"| {_label(m, fam[m])} | {len(done)} of {len(sing)} | {_µm(grip)} | {step:.3g} | {speed:.3g} | {it} |")
+        agg.append(f"| {_label(m, fam[m])} | {len(done)} of {len(sing)} | {_µm(grip)} | {_g(step, 3)} | {_g(speed, 3)} | "
+                   f"{it} |")
     short = {m: m.replace("ikine_LM ", "LM ").replace("analytic, nearest branch", "OPW").replace("PseudoInverseIK", "PK")
              for m in methods}
     mat = ["| LIN (via-points) | " + " | ".join(short[m] for m in methods) + " |", "|---" * (len(methods) + 1) + "|"]
@@ -610,11 +615,25 @@ def _robot_section(rp: RobotPeers, figure: str | None, fam: dict[str, str]) -> s
         mat.append(f"| {w.scenario} ({len(w.poses)}{where}) | "
                    + " | ".join(_cell(rp, rp.record(w.scenario, m)) for m in methods) + " |")
     fig = f"\n![peak joint speed / limit along the singular LINs, {rp.robot.name}](figures/{figure})\n" if figure else ""
+    every = ["| LIN | method | completed | gripper error [µm] | ≤ 18.3 µm | largest joint step [rad] | "
+             "peak joint speed / limit | iterations mean / max |", "|---|---|---|---|---|---|---|---|"]
+    for w in rp.windows:
+        for m in methods:
+            r = rp.record(w.scenario, m)
+            done = "yes" if r.success else (f"stops at {r.stopped_at}" + ("" if r.singular is None else
+                                                                           f" (locus at {r.singular})"))
+            grip = r.max_gripper_error_mm
+            within = "—" if math.isnan(grip) else ("yes" if grip <= sc.paper_gripper_bound_mm() else "no")
+            it = f"{r.iterations_mean:.1f} / {r.iterations_max}" if r.iterative and r.solved else "—"
+            every.append(f"| {w.scenario} | {_label(m, fam[m])} | {done} | {_µm(grip)} | {within} | "
+                         f"{_g(r.max_joint_step_rad)} | {_g(r.max_speed_ratio)} | {it} |")
+    details = ("\n<details><summary>Every record of " + rp.robot.name + "</summary>\n\n" + "\n".join(every)
+               + "\n\n</details>\n")
     return (f"### {rp.robot.name}\n\n" + "\n".join(agg) + "\n\n"
             "Per LIN: ✓ completed, with its peak joint speed / limit (and jump, gripper error in µm above 18.3 µm, "
             "iterations where it slows); \"stops +k\" stops k via-points (mm) after the via-point on the locus "
             "(−k before); PK = PseudoInverseIK, LM = ikine_LM, OPW = OPW's nearest branch.\n\n"
-            + "\n".join(mat) + "\n" + fig + "\n")
+            + "\n".join(mat) + "\n" + details + fig + "\n")
 
 
 def verdict(result: PeersResult) -> str:

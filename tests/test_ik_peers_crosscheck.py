@@ -188,6 +188,7 @@ def test_render_is_deterministic_and_lists_every_method(opw_only):
         assert f"| {m} |" in text
     assert "analytic, nearest branch (opw)" in text and "(figures/x.png)" in text
     assert "Findings (computed from the records)" in text and P.TIMINGS in text
+    assert "nan" not in text                                       # a missing value prints as —
 
 
 @pytest.mark.parametrize("call, error, match", [
@@ -199,6 +200,7 @@ def test_render_is_deterministic_and_lists_every_method(opw_only):
     (lambda: P.solve_peer(IRB, (), "nope"), TypeError, "peer"),
     (lambda: P.peers(IRB, ["nope"]), ValueError, "libraries"),
     (lambda: P.render_ik_peers(None), TypeError, "result"),
+    (lambda: P.speed_figure(None), TypeError, "rp"),
     (lambda: P.PeersResult((), 7, 10, 2), ValueError, "robots"),
     (lambda: lib.path_inputs(np.zeros((2, 6)), np.zeros((3, 4, 4))), ValueError, "T6"),
     (lambda: lib.path_inputs(np.zeros(6), np.zeros((1, 4, 4))), ValueError, "theta_prev"),
