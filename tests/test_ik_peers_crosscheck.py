@@ -228,3 +228,10 @@ def test_crosscheck_the_whole_catalogue_has_no_failure_and_every_method(built):
     assert result.failures == ()
     assert len(result.robots) == len(ri.robots.catalogue())
     assert set(result.methods) == set(P.OUR_METHODS) | {p.method for p in _all_peers()}
+
+
+def test_an_injected_silent_guard_on_a_locus_is_a_failure(opw_only):
+    bad = _replace(opw_only, _through(opw_only), P.GUARDED, guard_fired=False)
+    assert [f.reason for f in bad.failures] == ["no guard fired on a LIN on a locus"]
+    beside = next(w.scenario for w in opw_only.windows if w.kind is sc.ScenarioKind.BESIDE)
+    assert _replace(opw_only, beside, P.GUARDED, success=False, stopped_at=0).failures == ()   # reported, not judged
