@@ -17,7 +17,7 @@ import numpy as np
 
 from .jacobian import jacobian
 from .kinematics import axis_angle_matrix, forward_kinematics, gripper_matrix
-from .robot import Robot, as_joint_array, check_within_limits
+from .robot import Robot, as_joint_array, check_within_limits, real_array, real_scalar
 from .singularities import minimal_increment, singular_theta3_double_star, theta3_star_roots
 from .tolerances import (WRIST_DISTANCE_REL, COLLINEAR_RTOL, IK_TOL_MM, IK_TOL_RAD, POSE_DET_ATOL, POSE_ORTHO_ATOL,
                          ROTATION_LOG_NEAR_PI_COS, STEP_RTOL, guard_increment_bounds)
@@ -101,15 +101,14 @@ def _is_real(value: Any) -> bool:
 
 
 def _real(name: str, value: Any, unit: str) -> float:
-    if not _is_real(value):
-        raise TypeError(f"{name} must be a real number [{unit}], got {type(value).__name__} {value!r}")
-    return float(value)
+    return real_scalar(value, name, unit)
 
 
 def _check_positive(name: str, value: Any, unit: str = "") -> float:
     """A finite number > 0 (TypeError for a non-number, ValueError otherwise)."""
     if not _is_real(value):
         raise TypeError(f"{name} must be a positive number{f' [{unit}]' if unit else ''}, got {type(value).__name__}")
+    value = real_scalar(value, name, unit or "1")
     if not (math.isfinite(value) and value > 0):
         raise ValueError(f"{name} must be finite and > 0, got {value}")
     return float(value)
@@ -130,15 +129,7 @@ def _check_joint_vector(name: str, value: Any) -> np.ndarray:
 
 
 def _as_real_array(name: str, value: Any, expected: str) -> np.ndarray:
-    arr = value if isinstance(value, np.ndarray) else None
-    if arr is None:
-        try:
-            arr = np.asarray(value)
-        except (TypeError, ValueError) as exc:
-            raise TypeError(f"{name} must be a real array {expected}, got {type(value).__name__}") from exc
-    if arr.dtype.kind not in "fiu":
-        raise TypeError(f"{name} must be a real array {expected}, got dtype {arr.dtype}")
-    return arr.astype(np.float64, copy=False)
+    return real_array(value, name, f"a real array {expected}")
 
 
 def _index(name: str, idx: tuple[int, ...]) -> str:

@@ -14,6 +14,8 @@ Conventions converted here, once: the toolbox works in SI units, so the model is
 end-effector frame, which is ⁶J₆; `jacob0` has them in the base frame, ⁰J = diag(R₆, R₆) ⁶J₆;
 `manipulability` is |det ⁰J| = |det ⁶J₆| (its square case, an LU determinant) in m³, returned in mm³.
 Never touches `robot_descriptions` (the toolbox's downloading model loader).
+`Capability.PATH_IK`: `ETS.ikine_LM` with Chan's, Wampler's and Sugihara's damping (`path_ik`),
+poses converted to metres, q = θ'.
 """
 from __future__ import annotations
 
@@ -30,7 +32,7 @@ from ref_impl.robot import as_joint_array, require_robot
 from ..tolerances import Bounds, float64_bounds
 from ..units import MM_PER_M, metres, pose_to_mm, twist_jacobian_to_mm
 from ..urdf import SerialChain
-from . import Capability, Provider
+from . import Capability, PathIK, PathIKStep, Provider, path_inputs, path_tolerances
 
 LIBRARY_NAME = "rtb"
 VERSION = importlib.metadata.version("roboticstoolbox-python")
@@ -114,7 +116,7 @@ class RoboticsToolbox:
     name = LIBRARY_NAME
     title = "Robotics Toolbox"
     package = "roboticstoolbox-python"
-    capabilities = frozenset({Capability.FK, Capability.JACOBIAN})
+    capabilities = frozenset({Capability.FK, Capability.JACOBIAN, Capability.PATH_IK})
 
     def version(self) -> str:
         return VERSION
@@ -132,6 +134,10 @@ class RoboticsToolbox:
     def chain_providers(self, urdf_text: str, tip: str, chain: SerialChain) -> list[Provider]:
         return []           # the toolbox reads URDF files with their meshes; the adapter builds DH models only
 
+    def path_ik(self, robot: ri.Robot, tol_mm: float, tol_rad: float) -> list[PathIK]:
+        """`Capability.PATH_IK`: `ikine_LM` with Chan's, Wampler's and Sugihara's damping (`path_ik`)."""
+        return path_ik(robot, tol_mm, tol_rad)
+
 
 def _provider(m: Model, bounds: Bounds) -> Provider:
     return Provider(LIBRARY_NAME, f"{m.path}/jacobe", lambda q: forward_kinematics(m, q), lambda q: jacobe(m, q),
@@ -139,3 +145,53 @@ def _provider(m: Model, bounds: Bounds) -> Provider:
 
 
 LIBRARY = RoboticsToolbox()
+
+
+# -- IK along a path: ikine_LM with Chan's, Wampler's and Sugihara's damping ------------------------
+
+#: The damping gain k of each `ikine_LM` method, within the toolbox's own guide in the `ikine_LM`
+#: docstring ("chan, k = 1.0 - 0.01, wampler, k = 0.01 - 0.0001, and sugihara, k = 0.1 - 0.0001"):
+#: Chan at its default 1.0; Wampler and Sugihara at 10⁻³, inside their ranges, because at the
+#: tolerance handed to them (½|e|² < ½·10⁻¹⁸) the upper ends need up to 629 iterations (Wampler 0.01)
+#: or stop regular LINs after every search (Sugihara 0.1), measured on the catalogue's random LINs,
+#: and the signature's single default k = 1.0 stops every via-point of a regular LIN for both.
+LM_GAINS = {"chan": 1.0, "wampler": 1e-3, "sugihara": 1e-3}
+#: Iterations per search: the toolbox's default.
+LM_ILIMIT = 30
+#: Searches per via-point (the first from the previous solution, then random restarts): 10, not the
+#: toolbox's 100, for the report's CPU budget (a failing via-point costs slimit·ilimit iterations,
+#: 38 s against 7 s for the catalogue).  Measured on every catalogue window: the two give the same
+#: records except three wrist windows of abb_irb4600_60_205 by Sugihara, where a restart after the
+#: 10th succeeds (so there 100 searches pass the via-point that 10 stop at).
+LM_SLIMIT = 10
+#: Joint limits enforced (the default: a converged solution outside qlim starts a new search), and
+#: a fixed seed for the restarts, so that they are reproducible.
+LM_SEED = 0
+
+
+def path_ik(robot: ri.Robot, tol_mm: float, tol_rad: float) -> list[PathIK]:
+    """`Capability.PATH_IK`: `ETS.ikine_LM` of the DH model's ETS, one `PathIK` per method
+    (`LM_GAINS`), q0 the previous solution, tol on E = ½|e|² (e the angle-axis error, m and rad)
+    set to ½·min(tol_mm [→ m], tol_rad)², so that E < tol bounds both errors by the tolerances."""
+    tol_mm, tol_rad = path_tolerances(tol_mm, tol_rad)
+    ets = dh_robot(robot).ets()
+    tol_E = 0.5 * min(float(metres(tol_mm)), tol_rad) ** 2
+    out = []
+    for method, k in LM_GAINS.items():
+        def solve(theta_prev, T6, method=method, k=k) -> PathIKStep:
+            theta, T = path_inputs(theta_prev, T6)
+            M = T.copy()
+            M[:, :3, 3] = metres(M[:, :3, 3])
+            q, ok, it = [], [], []
+            for q0, Tk in zip(theta, M):
+                sol = ets.ikine_LM(Tk, q0=q0, ilimit=LM_ILIMIT, slimit=LM_SLIMIT, tol=tol_E, seed=LM_SEED,
+                                   k=k, method=method)
+                q.append(np.asarray(sol.q, dtype=np.float64))
+                ok.append(bool(sol.success))
+                it.append(int(sol.iterations))
+            return PathIKStep(np.array(q), np.array(ok), np.array(it, dtype=np.int64))
+
+        settings = (f"ikine_LM method {method!r}, k = {k:g}, ilimit {LM_ILIMIT}, slimit {LM_SLIMIT} (random "
+                    f"restarts, seed {LM_SEED}), joint limits enforced, E = ½|e|² < {tol_E:.2g}")
+        out.append(PathIK(LIBRARY_NAME, f"ikine_LM {method}", settings, True, solve))
+    return out
