@@ -112,6 +112,21 @@ HAND_MUTANTS = (
                "    jac = chain_jacobian_atol(reach_mm) + 10 * np.array(", "float32_origin_bounds (Jacobian) ×10"),
     HandMutant("crosscheck/tolerances.py", "    return Bounds(CHAIN_REL * reach_mm + move,",
                "    return Bounds(CHAIN_REL * reach_mm + 10 * move,", "float32_origin_bounds (FK) ×10"),
+    HandMutant("crosscheck/tolerances.py", "    return Bounds(2 * fk_atol_mm(robot), 2 * FK_ROT_ATOL, 2 * jac + 2 * jac[3:4] * p_tool,",
+               "    return Bounds(20 * fk_atol_mm(robot), 20 * FK_ROT_ATOL, 20 * jac + 20 * jac[3:4] * p_tool,",
+               "vendor_flange_bounds ×10"),
+    # the IK gates' and the catalogue's bounds (twins in tests/test_tolerances.py, test_mutants_*.py)
+    HandMutant("ref_impl/tolerances.py", "POSE_ORTHO_ATOL = 1e-9", "POSE_ORTHO_ATOL = 1e-8", "POSE_ORTHO_ATOL ×10"),
+    HandMutant("ref_impl/tolerances.py", "STEP_RTOL = 1e-9", "STEP_RTOL = 1e-8", "STEP_RTOL ×10"),
+    HandMutant("ref_impl/tolerances.py", "COLLINEAR_RTOL = 1e-12", "COLLINEAR_RTOL = 1e-13",
+               "COLLINEAR_RTOL ÷10 (admits straighter arcs)"),
+    HandMutant("ref_impl/tolerances.py", "IK_TOL_MM = 1e-6", "IK_TOL_MM = 1e-5", "IK_TOL_MM ×10"),
+    HandMutant("ref_impl/tolerances.py", "IK_TOL_RAD = 1e-9", "IK_TOL_RAD = 1e-8", "IK_TOL_RAD ×10"),
+    HandMutant("ref_impl/tolerances.py", "WRIST_DISTANCE_REL = 3 * CHAIN_REL", "WRIST_DISTANCE_REL = 30 * CHAIN_REL",
+               "WRIST_DISTANCE_REL ×10"),
+    HandMutant("ref_impl/tolerances.py", "RIGID_ATOL = 6 * CHAIN_REL", "RIGID_ATOL = 60 * CHAIN_REL", "RIGID_ATOL ×10"),
+    HandMutant("ref_impl/robots.py", "GEOMETRY_ATOL = 1e-3", "GEOMETRY_ATOL = 1e-2", "GEOMETRY_ATOL ×10"),
+    HandMutant("ref_impl/robots.py", "GEOMETRY_ATOL_RAD = 1e-6", "GEOMETRY_ATOL_RAD = 1e-5", "GEOMETRY_ATOL_RAD ×10"),
 )
 
 #: Verdicts on the mutants no test detects, keyed by "function: mutated line" (the function without

@@ -541,7 +541,7 @@ def _at_distance(robot: ri.Robot, D: float, phi: float = 0.3) -> np.ndarray:
 
 def test_wrist_centre_reachability_is_decided_at_its_tolerance():
     robot = ri.Robot(l1=0.0, l2=600.0, l3=120.0, lambda1=475.0, lambda4=720.0, lambda6=85.0, name="l1_zero")
-    atol = ri.tolerances.WRIST_DISTANCE_REL * (600.0 + 120.0 + 475.0 + 720.0 + 85.0)
+    atol = 3 * 48 * EPS * (600.0 + 120.0 + 475.0 + 720.0 + 85.0)      # WRIST_DISTANCE_REL as derived, transcribed
     R = math.hypot(120.0, 720.0)
     lo, hi = abs(600.0 - R), 600.0 + R
     for D, inside in ((hi + 0.95 * atol, True), (hi + 1.5 * atol, False), (lo - 0.95 * atol, True),

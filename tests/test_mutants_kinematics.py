@@ -114,13 +114,16 @@ def test_gripper_to_flange_differentials_names_its_units():
 
 
 def test_dh_transform_names_the_first_entry_whose_cos_and_sin_are_not_of_one_angle():
-    """cos² + sin² off by 4·RIGID_ATOL at index (1, 2): refused, naming it; at 0.5·RIGID_ATOL accepted."""
+    """cos² + sin² off by 4 bounds at index (1, 2): refused, naming it; at 0.5 of it accepted.  The bound
+    as tolerances.py derives it (6·CHAIN_REL = 6·48·EPS), transcribed, so that a loosened RIGID_ATOL fails."""
+    bound = 6 * 48 * EPS
+    assert RIGID_ATOL <= bound
     ca = np.full((2, 3), 0.6)
     sa = np.full((2, 3), 0.8)
     ok = ca.copy()
-    ok[1, 2] = math.sqrt(1 - 0.64 + 0.5 * RIGID_ATOL)
+    ok[1, 2] = math.sqrt(1 - 0.64 + 0.5 * bound)
     assert ri.dh_transform(0.1, 2.0, 3.0, ok, sa).shape == (2, 3, 4, 4)
-    ca[1, 2] = math.sqrt(1 - 0.64 + 4 * RIGID_ATOL)
+    ca[1, 2] = math.sqrt(1 - 0.64 + 4 * bound)
     with pytest.raises(ValueError, match=r"cos_alpha and sin_alpha must be .* at index \(1, 2\)"):
         ri.dh_transform(0.1, 2.0, 3.0, ca, sa)
     with pytest.raises(ValueError, match=r"theta, d, a, cos_alpha, sin_alpha must broadcast together, got "

@@ -473,3 +473,15 @@ def test_at_a_tie_the_files_axis_direction_is_kept(changes, sign_index, offset, 
     assert robot.joint_signs[sign_index] == 1.0, robot.joint_signs
     if offset is not None:
         assert robot.joint_offsets[offset[0]] == pytest.approx(offset[1], abs=1e-12)
+
+
+@pytest.mark.parametrize("factor, inside", [(0.5, True), (3.0, False)])
+def test_geometry_bounds_twin(factor, inside):
+    """The family's distance and angle bounds as their comments derive them (1 µm, 1 µrad), transcribed:
+    a lateral offset or a J4–J5 tilt of half of it holds, of three times it fails."""
+    offset = factor * 1e-3
+    fit = rb.classify_vendor_chain(_with_joint(IRB2400, 3, xyz=(0.258, offset / 1000.0, 0.135)))
+    assert fit.findings[9].ok is inside and fit.in_family is inside
+    tilt = factor * 1e-6
+    fit = rb.classify_vendor_chain(_with_joint(IRB2400, 4, axis=(math.sin(tilt), math.cos(tilt), 0.0)))
+    assert fit.findings[5].ok is inside and fit.in_family is inside
