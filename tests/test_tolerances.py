@@ -18,6 +18,33 @@ the perturbed test, and `test_no_bound_is_looser_than_its_derivation` says by ho
 The det-ratio threshold of `Record.det_ok` (ratio ≤ 1) is a literal: the det_rounding_bound and
 sv_product_atol cases drive a ratio of ≈ K through it, so a threshold raised past K fails them.
 A case returns (verdict, worst/tol).  The sample sets are small and seeded: the file runs in seconds.
+
+Every named bound and where its twin is (issue 17; "derived" = the perturbation is a multiple of the
+bound as its comment derives it, transcribed, so that loosening the constant fails the test):
+
+| bound | module | twin | since |
+|---|---|---|---|
+| CHAIN_REL, fk_atol_mm, FK_ROT_ATOL, jacobian_atol, float64_bounds | ref_impl / crosscheck.tolerances | CASES here (fk_*, jacobian_atol-*) | before |
+| fd_atol, factor_atol_mm, root_atol_rad, jacobian_det_atol, RANK_RTOL | ref_impl.tolerances | CASES here | before |
+| det_rounding_bound (DET_LU_REL), sv_product_atol (SV_REL), Record.det_ok's ratio ≤ 1 | ref_impl.tolerances, compare | CASES here | before |
+| SLOPE_BAND, RESOLVED, float32_origin_bounds (FK, ⁶J₆) | crosscheck.tolerances | CASES here | before |
+| Printed.half_unit (Section 4 agreement and bounds) | crosscheck.paper | test_section4_*_twin here | before |
+| FACTOR_MARGIN | crosscheck.samples | tests/test_samples.py::test_margin_twin_* | before |
+| LIMIT_BOUND_RAD, REACH_MIN_MM, REACH_MAX_MM | ref_impl.tolerances | tests/test_robot.py (relative to the constant) | before |
+| RIGID_ATOL | ref_impl.tolerances | tests/test_robot.py (relative); tests/test_mutants_kinematics.py (derived, 0.5 / 4) | now |
+| GEOMETRY_ATOL, GEOMETRY_ATOL_RAD | ref_impl.robots | tests/test_robots.py (relative); tests/test_mutants_robots.py::test_geometry_bounds_twin (derived, 0.5 / 3) | now |
+| PARALLEL_RAD (a branch, not a verdict) | ref_impl.robots | tests/test_mutants_robots.py (0.5 / 4) | now |
+| POSE_ORTHO_ATOL | ref_impl.tolerances | test_pose_ortho_atol_twin here | now |
+| POSE_DET_ATOL | ref_impl.tolerances | test_pose_det_atol_* here: one-sided (a loosening cannot be seen: nothing lies between it and a mirror) | now |
+| STEP_RTOL, COLLINEAR_RTOL, IK_TOL_MM, IK_TOL_RAD | ref_impl.tolerances | test_*_twin here | now |
+| WRIST_DISTANCE_REL | ref_impl.tolerances | tests/test_mutants_ik.py::test_wrist_centre_reachability_is_decided_at_its_tolerance (derived, 0.95 / 1.5) | now |
+| guard_increment_bounds (GUARD_RESOLUTION_STEPS), MAX_ITER_LIMIT | ref_impl | tests/test_mutants_ik.py (both ends inclusive, one step beyond refused) | now |
+| vendor_flange_bounds | crosscheck.tolerances | test_vendor_flange_bounds_twin here (through report._vendor_errors) | now |
+| ROTATION_LOG_NEAR_PI_COS (a branch switch) | ref_impl.tolerances | accuracy on both sides: tests/test_mutants_ik.py (rotation log at π − 0.05, π − 10⁻⁶; pose error, LIN, CIRC at 3.1 rad) | — |
+| JACOBI_ORTHO_RTOL, ILL_CONDITIONED_COND, pose_error_atol, ik_solution_atol | ref_impl.tolerances (accel) | none: used as bounds in tests/test_accel_ik.py, no failing twin | — |
+| conditioning_bound, near_branch_rad (a report statistic), SLOPE_FIT_MAX_EPS (a fit range) | crosscheck | none | — |
+| IK_BACKWARD_REL, FIRST_ORDER_FRACTION | crosscheck.ik_truth | none | — |
+| TILT_GAIN (pose_bounds), POSE_TARGET_MM (a printed target) | crosscheck.verify | partial: tests/test_verify.py moves λ₄ by GEOMETRY_ATOL, far beyond the bound | — |
 """
 from __future__ import annotations
 
