@@ -43,7 +43,8 @@ bound as its comment derives it, transcribed, so that loosening the constant fai
 | ROTATION_LOG_NEAR_PI_COS (a branch switch) | ref_impl.tolerances | accuracy on both sides: tests/test_mutants_ik.py (rotation log at π − 0.05, π − 10⁻⁶; pose error, LIN, CIRC at 3.1 rad) | — |
 | JACOBI_ORTHO_RTOL, ILL_CONDITIONED_COND, pose_error_atol, ik_solution_atol | ref_impl.tolerances (accel) | none: used as bounds in tests/test_accel_ik.py, no failing twin | — |
 | conditioning_bound, near_branch_rad (a report statistic), SLOPE_FIT_MAX_EPS (a fit range) | crosscheck | none | — |
-| IK_BACKWARD_REL, FIRST_ORDER_FRACTION | crosscheck.ik_truth | none | — |
+| IK_BACKWARD_REL (ik_joint_atol) | crosscheck.ik_truth | tests/test_ik_truth.py::test_crosscheck_ik_truth_joint_bound_has_a_twin (2·atol, relative to the constant) | before |
+| FIRST_ORDER_FRACTION (where ik_joint_atol is claimed) | crosscheck.ik_truth | none | — |
 | TILT_GAIN (pose_bounds), POSE_TARGET_MM (a printed target) | crosscheck.verify | partial: tests/test_verify.py moves λ₄ by GEOMETRY_ATOL, far beyond the bound | — |
 """
 from __future__ import annotations
