@@ -1044,7 +1044,8 @@ def main(argv: list[str] | None = None) -> int:
         by_edit = {(hm.path, hm.old, hm.new): hm for hm in HAND_MUTANTS}
         summary.hand = [(by_edit[(p, o, n)], st) for p, o, n, st in data["results"] if (p, o, n) in by_edit]
         summary.seconds_hand = data["seconds"]
-    command = "nice python benchmarks/mutation.py" + (f" --max-children {args.max_children}")
+    command = "nice python benchmarks/mutation.py" + f" --max-children {args.max_children}" + (
+        " --keep" if args.keep else "")       # --keep: mutmut re-ran only the functions changed since the last run
     args.out.write_text(render(summary, command), encoding="utf-8")
     c = score(summary.mutants, summary.hand)
     unexplained = [m for m in summary.mutants if m.status not in STATUS_DETECTED and not m.verdict]
