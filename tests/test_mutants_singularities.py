@@ -83,9 +83,10 @@ def test_elbow_distance_is_accurate_at_every_distance_from_its_zero(name):
 
 
 @pytest.mark.parametrize("name", list(ARMS))
-@pytest.mark.parametrize("k", [-2, -1, 1, 2])
+@pytest.mark.parametrize("k", [-11, -2, -1, 1, 2, 11])
 def test_elbow_distance_is_accurate_beside_every_other_zero(name, k):
-    """Beside Z + kπ (Θ'₃* ∓ π for the printed branch, and the zeros a turn away) as beside Z itself."""
+    """Beside Z + kπ (Θ'₃* ∓ π for the printed branch, the zeros a turn away, and at ±11π, past 32 rad,
+    where fl(π)'s low part k·π_b no longer adds exactly) as beside Z itself."""
     assert _elbow_distance_error(ARMS[name], k).max() <= 4 * EPS
 
 
