@@ -42,7 +42,8 @@ bound as its comment derives it, transcribed, so that loosening the constant fai
 | vendor_flange_bounds | crosscheck.tolerances | test_vendor_flange_bounds_twin here (through report._vendor_errors) | now |
 | ROTATION_LOG_NEAR_PI_COS (a branch switch) | ref_impl.tolerances | accuracy on both sides: tests/test_mutants_ik.py (rotation log at π − 0.05, π − 10⁻⁶; pose error, LIN, CIRC at 3.1 rad) | — |
 | JACOBI_ORTHO_RTOL, ILL_CONDITIONED_COND, pose_error_atol, ik_solution_atol | ref_impl.tolerances (accel) | none: used as bounds in tests/test_accel_ik.py, no failing twin | — |
-| conditioning_bound, near_branch_rad (a report statistic), SLOPE_FIT_MAX_EPS (a fit range) | crosscheck | none | — |
+| conditioning_bound | crosscheck.tolerances | test_conditioning_bound_twin here (AccuracyResult.failures) | now |
+| near_branch_rad (a report statistic), SLOPE_FIT_MAX_EPS (a fit range) | crosscheck | none | — |
 | IK_BACKWARD_REL (ik_joint_atol) | crosscheck.ik_truth | tests/test_ik_truth.py::test_crosscheck_ik_truth_joint_bound_has_a_twin (2·atol, relative to the constant) | before |
 | FIRST_ORDER_FRACTION (where ik_joint_atol is claimed) | crosscheck.ik_truth | none | — |
 | TILT_GAIN (pose_bounds), POSE_TARGET_MM (a printed target) | crosscheck.verify | partial: tests/test_verify.py moves λ₄ by GEOMETRY_ATOL, far beyond the bound | — |
@@ -772,3 +773,25 @@ def test_vendor_flange_bounds_twin():
     tool[0, 3] += K * 2 * d_fk_mm(robot)
     fk, _, ok = report._vendor_errors(dataclasses.replace(robot, tool=tuple(map(tuple, tool))), np.random.default_rng(SEED))
     assert not ok and fk >= K * 2 * d_fk_mm(robot) * 0.99
+
+
+def d_conditioning_u(eps: float) -> float:
+    """16 rounded operations plus an input angle's u·π over the distance ε, in units of u."""
+    return 16 * (1 + math.pi / eps)
+
+
+def test_conditioning_bound_twin(monkeypatch):
+    """crosscheck.accuracy's verdict on ref_impl's det: 0.5 of the bound at ε = 10⁻⁶ passes, K fails and is
+    named, and with a LOOSER-fold bound K passes; the measured table passes today."""
+    from crosscheck import accuracy, tolerances as ct
+    result = lambda err: accuracy.AccuracyResult("r", (accuracy.AccuracyRow(  # noqa: E731
+        "wrist", 1e-6, {accuracy.REFERENCE_WAY: err}, 0.0),))
+    assert result(0.5 * d_conditioning_u(1e-6)).failures == ()
+    assert result(K * d_conditioning_u(1e-6)).failures == (
+        f"accuracy r: ref_impl's det at wrist ε = 1e-06 is {K * d_conditioning_u(1e-6):.3g}u, outside 16u(1+π/ε)",)
+    real = ct.conditioning_bound
+    monkeypatch.setattr(accuracy, "conditioning_bound", lambda eps: LOOSER * real(eps))
+    assert result(K * d_conditioning_u(1e-6)).failures == ()
+    monkeypatch.undo()
+    today = accuracy.build_accuracy(ROBOT, eps=np.array([1e-9, 1e-3]), n_base=2, libraries=())
+    assert today.failures == (), today.failures
