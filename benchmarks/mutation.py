@@ -115,6 +115,8 @@ HAND_MUTANTS = (
     HandMutant("crosscheck/tolerances.py", "    return Bounds(2 * fk_atol_mm(robot), 2 * FK_ROT_ATOL, 2 * jac + 2 * jac[3:4] * p_tool,",
                "    return Bounds(20 * fk_atol_mm(robot), 20 * FK_ROT_ATOL, 20 * jac + 20 * jac[3:4] * p_tool,",
                "vendor_flange_bounds ×10"),
+    HandMutant("crosscheck/tolerances.py", "    return 16 * U * (1 + np.pi / np.asarray(eps))",
+               "    return 160 * U * (1 + np.pi / np.asarray(eps))", "conditioning_bound ×10"),
     # the IK gates' and the catalogue's bounds (twins in tests/test_tolerances.py, test_mutants_*.py)
     HandMutant("ref_impl/tolerances.py", "POSE_ORTHO_ATOL = 1e-9", "POSE_ORTHO_ATOL = 1e-8", "POSE_ORTHO_ATOL ×10"),
     HandMutant("ref_impl/tolerances.py", "STEP_RTOL = 1e-9", "STEP_RTOL = 1e-8", "STEP_RTOL ×10"),
