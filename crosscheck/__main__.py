@@ -25,6 +25,7 @@ import ref_impl as ri
 
 from . import arms, libraries
 from . import verify as verify_cmd
+from .report import REPORTS
 
 ROBOTS = ri.robots.catalogue()
 DISTRIBUTION = "szkodny-dk-verify"
@@ -150,7 +151,7 @@ def build_parser() -> argparse.ArgumentParser:
     rep = sub.add_parser("report", help="print the Section 4 table and regenerate the reports")
     rep.add_argument("--out", type=Path, default=Path("reports"), help="output folder (default: ./reports)")
     rep.add_argument("--only", action="append", default=[], metavar="NAME",
-                     choices=["paper_reproduction", "proofs", "crosscheck", "accuracy", "singularities", "ik", "robots"],
+                     choices=list(REPORTS),
                      help="regenerate only this report (repeatable; the index is left as it is): %(choices)s")
     rep.add_argument("--update-readme", nargs="?", type=Path, const=Path("README.md"), default=None, metavar="PATH",
                      help="also refresh the Section 4 table in this README (default path: ./README.md)")

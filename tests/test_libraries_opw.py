@@ -37,7 +37,7 @@ def test_crosscheck_opw_is_registered_as_an_fk_and_ik_library():
     assert "opw" in lib.available()
     adapter = lib.get("opw")
     assert isinstance(adapter, lib.Library)
-    assert adapter.capabilities == {Capability.FK, Capability.IK}          # no Jacobian of its own
+    assert adapter.capabilities == {Capability.FK, Capability.IK, Capability.PATH_IK}          # no Jacobian of its own
     assert adapter.version() == adapter.versions()["py-opw-kinematics"] == "1.3.0"
     providers = adapter.providers(ri.IRB1400)
     assert [(p.library, p.path, p.jacobian) for p in providers] == [("opw", "parameters", None)]

@@ -43,7 +43,7 @@ def test_crosscheck_rtb_is_registered_as_an_fk_and_jacobian_library():
     assert "rtb" in lib.available()
     adapter = lib.get("rtb")
     assert isinstance(adapter, lib.Library)
-    assert adapter.capabilities == {Capability.FK, Capability.JACOBIAN}
+    assert adapter.capabilities == {Capability.FK, Capability.JACOBIAN, Capability.PATH_IK}
     assert adapter.version() == adapter.versions()["roboticstoolbox-python"] == "1.5.0"
     assert [p.path for p in adapter.providers(ri.IRB1400)] == ["dh/jacobe", "ets/jacobe"]
     assert adapter.chain_providers("<robot/>", "tool0", None) == []

@@ -107,27 +107,22 @@ class PathIK:
 def path_inputs(theta_prev, T6) -> tuple[np.ndarray, np.ndarray]:
     """The entry gate of `PathIK.solve`: θ'prev (m, 6) [rad] and poses T₆ (m, 4, 4) [mm], float64,
     finite, the same m ≥ 1.  TypeError / ValueError naming the argument."""
-    from ref_impl.robot import as_joint_array
+    from ref_impl.robot import as_joint_array, check_finite, real_array
     theta = as_joint_array(theta_prev, "theta_prev")
     if theta.ndim != 2 or len(theta) == 0:
         raise ValueError(f"theta_prev must have shape (m, 6) [rad] with m ≥ 1, got {theta.shape}")
-    try:
-        T = np.asarray(T6, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"T6 must be a real array of shape (m, 4, 4) [mm], got {type(T6).__name__}") from exc
+    T = real_array(T6, "T6", "a real array of shape (m, 4, 4) [mm]")
     if T.shape != (len(theta), 4, 4):
         raise ValueError(f"T6 must have shape ({len(theta)}, 4, 4) [mm] (one pose per row of theta_prev), got {T.shape}")
-    if not np.all(np.isfinite(T)):
-        raise ValueError("T6 must be finite")
-    return theta, T
+    return theta, check_finite(T, "T6", "mm")
 
 
 def path_tolerances(tol_mm, tol_rad) -> tuple[float, float]:
     """The stopping tolerances handed to a `PathIK`: tol_mm [mm] and tol_rad [rad], finite and > 0."""
+    from ref_impl.robot import real_scalar
     out = []
     for name, value, unit in (("tol_mm", tol_mm, "mm"), ("tol_rad", tol_rad, "rad")):
-        if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-            raise TypeError(f"{name} must be a real number [{unit}], got {type(value).__name__} {value!r}")
+        value = real_scalar(value, name, unit)
         if not (np.isfinite(value) and value > 0):
             raise ValueError(f"{name} must be finite and > 0 [{unit}], got {value}")
         out.append(float(value))
