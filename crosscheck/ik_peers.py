@@ -50,17 +50,10 @@ from .paper import GRIPPER_LAMBDA7_MM
 WINDOW = 10
 #: Random LINs the peers solve (of ik_scenarios' N_RANDOM_LINS), for the CPU budget.
 N_PEER_RANDOM = 2
-#: Our methods: label → (method, options), ik_scenarios' options for the shared ones.
-OUR_METHODS = {
-    "guarded": ("guarded", {}),
-    "plain": ("plain", {}),
-    "guarded+dls": ("guarded+dls", {}),
-    "guarded+svd": ("guarded+svd", {}),
-    "dls": ("dls", {}),
-    "dls-adaptive": ("dls", {"adaptive": True, "damping": 0.05}),
-    "svd": ("svd", {}),
-}
-GUARDED = "guarded"
+#: Our methods: label → (method, options): ik_scenarios' methods and the guards combined with DLS
+#: and with the truncated SVD.
+OUR_METHODS = dict(sc.METHODS) | {"guarded+dls": ("guarded+dls", {}), "guarded+svd": ("guarded+svd", {})}
+GUARDED = sc.GUARDED
 #: The registry's libraries with `Capability.PATH_IK`, in the report's order.
 PEER_LIBRARIES = ("pinocchio", "pytorch_kinematics", "rtb", "opw")
 #: The stopping tolerances handed to every method: ours.

@@ -154,6 +154,29 @@ class Library(Protocol):
         """Every model path for any serial URDF chain (root to `tip`); [] if the library has none."""
 
 
+class Adapter:
+    """The defaults the registry's adapters share (each still satisfies `Library` on its own):
+    `version()` is the package's entry of `versions()`, `reference_provider` the first of
+    `providers`, and no URDF chains unless the adapter reads them."""
+
+    package: str
+
+    def versions(self) -> dict[str, str]:
+        raise NotImplementedError
+
+    def version(self) -> str:
+        return self.versions()[self.package]
+
+    def providers(self, robot: ri.Robot) -> list[Provider]:
+        raise NotImplementedError
+
+    def reference_provider(self, robot: ri.Robot) -> Provider:
+        return self.providers(robot)[0]
+
+    def chain_providers(self, urdf_text: str, tip: str, chain: SerialChain) -> list[Provider]:
+        return []
+
+
 #: Registry name → adapter module.  Order is the order of the reports' rows.
 REGISTRY = {
     "pinocchio": "crosscheck.libraries.pinocchio",

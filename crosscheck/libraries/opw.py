@@ -48,8 +48,7 @@ from ref_impl.robot import as_joint_array, require_robot
 from ref_impl.tolerances import FK_ROT_ATOL
 
 from ..tolerances import float64_bounds
-from ..urdf import SerialChain
-from . import Capability, PathIK, PathIKStep, Provider, path_inputs, path_tolerances
+from . import Adapter, Capability, PathIK, PathIKStep, Provider, path_inputs, path_tolerances
 
 LIBRARY_NAME = "opw"
 VERSION = importlib.metadata.version("py-opw-kinematics")
@@ -190,29 +189,21 @@ def inverse_kinematics(robot: ri.Robot, T6) -> Branches:
     return solver(robot).inverse(T6)
 
 
-class Opw:
-    """The registry's adapter: FK of frame 6 (no Jacobian: the library has none) and analytic IK."""
+class Opw(Adapter):
+    """The registry's adapter: FK of frame 6 (no Jacobian: the library has none) and analytic IK;
+    it models the paper's family only, so it has no URDF chains."""
 
     name = LIBRARY_NAME
     title = "OPW (py-opw-kinematics)"
     package = "py-opw-kinematics"
     capabilities = frozenset({Capability.FK, Capability.IK, Capability.PATH_IK})
 
-    def version(self) -> str:
-        return VERSION
-
     def versions(self) -> dict[str, str]:
         return {"py-opw-kinematics": VERSION, "scipy": scipy.__version__}
-
-    def reference_provider(self, robot: ri.Robot) -> Provider:
-        return self.providers(robot)[0]
 
     def providers(self, robot: ri.Robot) -> list[Provider]:
         s = solver(robot)
         return [Provider(LIBRARY_NAME, "parameters", s.forward, None, float64_bounds(robot.reach_mm))]
-
-    def chain_providers(self, urdf_text: str, tip: str, chain: SerialChain) -> list[Provider]:
-        return []                                # OPW models the paper's family only, not any chain
 
     def inverse_kinematics(self, robot: ri.Robot, T6) -> Branches:
         """`Capability.IK`: every analytic branch of poses T₆ (N, 4, 4) [mm] (`inverse_kinematics`)."""

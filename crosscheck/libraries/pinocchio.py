@@ -17,7 +17,7 @@ import ref_impl as ri
 from ..tolerances import Bounds, float64_bounds
 from ..units import metres, pose_to_mm, twist_jacobian_to_mm
 from ..urdf import END_FRAME, SerialChain, urdf_from_robot
-from . import Capability, PathIK, PathIKStep, Provider, path_inputs, path_tolerances
+from . import Adapter, Capability, PathIK, PathIKStep, Provider, path_inputs, path_tolerances
 
 LIBRARY_NAME = "pinocchio"
 VERSION = pin.__version__
@@ -96,16 +96,13 @@ def jacobian(m: Model, q: np.ndarray) -> np.ndarray:
     return twist_jacobian_to_mm(out)
 
 
-class Pinocchio:
+class Pinocchio(Adapter):
     """The registry's adapter: models built from the DH table and from a URDF."""
 
     name = "pinocchio"
     title = "Pinocchio"
     package = "pin"
     capabilities = frozenset({Capability.FK, Capability.JACOBIAN, Capability.URDF, Capability.PATH_IK})
-
-    def version(self) -> str:
-        return VERSION
 
     def versions(self) -> dict[str, str]:
         return {"pin": VERSION}

@@ -24,7 +24,7 @@ import ref_impl as ri
 from ..tolerances import Bounds, float32_origin_bounds, float64_bounds
 from ..units import metres, pose_to_mm, twist_jacobian_to_mm
 from ..urdf import END_FRAME, SerialChain, parse_serial_chain, urdf_from_robot
-from . import Capability, PathIK, PathIKStep, Provider, path_inputs, path_tolerances
+from . import Adapter, Capability, PathIK, PathIKStep, Provider, path_inputs, path_tolerances
 
 LIBRARY_NAME = "pytorch_kinematics"
 #: What the URDF parser printed, by end link (unknown tags it skips), kept rather than shown.
@@ -161,7 +161,7 @@ def jacobian_autodiff(c: Chain, q) -> np.ndarray:
     return twist_jacobian_to_mm(torch.cat([v, w], dim=-1).transpose(1, 2).detach().numpy())
 
 
-class PytorchKinematics:
+class PytorchKinematics(Adapter):
     """The registry's adapter: per chain (the URDF parser's, float32 origins; and the exact float64
     build) its `jacobian()` and an autodiff Jacobian of its FK."""
 
@@ -170,9 +170,6 @@ class PytorchKinematics:
     package = "pytorch-kinematics"
     capabilities = frozenset({Capability.FK, Capability.JACOBIAN, Capability.AUTODIFF, Capability.URDF,
                               Capability.PATH_IK})
-
-    def version(self) -> str:
-        return VERSION
 
     def versions(self) -> dict[str, str]:
         return {"torch": torch.__version__, "pytorch-kinematics": VERSION}

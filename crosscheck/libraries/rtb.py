@@ -31,8 +31,7 @@ from ref_impl.robot import as_joint_array, require_robot
 
 from ..tolerances import Bounds, float64_bounds
 from ..units import MM_PER_M, metres, pose_to_mm, twist_jacobian_to_mm
-from ..urdf import SerialChain
-from . import Capability, PathIK, PathIKStep, Provider, path_inputs, path_tolerances
+from . import Adapter, Capability, PathIK, PathIKStep, Provider, path_inputs, path_tolerances
 
 LIBRARY_NAME = "rtb"
 VERSION = importlib.metadata.version("roboticstoolbox-python")
@@ -110,16 +109,14 @@ def manipulability(m: Model, q) -> np.ndarray:
     return (w * MM_PER_M ** 3).reshape(lead)
 
 
-class RoboticsToolbox:
-    """The registry's adapter: a DH model of a `Robot`, its FK and `jacobe` on two paths."""
+class RoboticsToolbox(Adapter):
+    """The registry's adapter: a DH model of a `Robot`, its FK and `jacobe` on two paths (no URDF
+    chains: the toolbox reads URDF files with their meshes; the adapter builds DH models only)."""
 
     name = LIBRARY_NAME
     title = "Robotics Toolbox"
     package = "roboticstoolbox-python"
     capabilities = frozenset({Capability.FK, Capability.JACOBIAN, Capability.PATH_IK})
-
-    def version(self) -> str:
-        return VERSION
 
     def versions(self) -> dict[str, str]:
         return {"roboticstoolbox-python": VERSION, "spatialmath-python": SPATIALMATH_VERSION}
@@ -130,9 +127,6 @@ class RoboticsToolbox:
     def providers(self, robot: ri.Robot) -> list[Provider]:
         bounds = float64_bounds(robot.reach_mm)
         return [_provider(m, bounds) for m in models(robot)]
-
-    def chain_providers(self, urdf_text: str, tip: str, chain: SerialChain) -> list[Provider]:
-        return []           # the toolbox reads URDF files with their meshes; the adapter builds DH models only
 
     def path_ik(self, robot: ri.Robot, tol_mm: float, tol_rad: float) -> list[PathIK]:
         """`Capability.PATH_IK`: `ikine_LM` with Chan's, Wampler's and Sugihara's damping (`path_ik`)."""
