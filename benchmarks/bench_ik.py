@@ -180,9 +180,13 @@ def opw_per_pose(poses: np.ndarray, repeat: int) -> tuple[float, float]:
     return batched, single
 
 
-def fixed_cost(theta0: np.ndarray, poses: np.ndarray, repeat: int) -> float:
-    """One compiled guarded call on a single via-point [s]: validation, dispatch, result."""
-    return per_call(lambda: accel.solve_trajectory(ROBOT, theta0, poses[:1]), repeat, 200)
+def fixed_cost(theta0: np.ndarray, poses: np.ndarray, repeat: int) -> tuple[float, float]:
+    """One compiled guarded call on a single via-point [s]: `solve_trajectory` (validation,
+    dispatch, result) and `ViaPointSolver` (robot, method and options checked once, before)."""
+    step = accel.ViaPointSolver(ROBOT, "guarded")
+    step(theta0, poses[0])                                          # compile (or load the cache) outside
+    return (per_call(lambda: accel.solve_trajectory(ROBOT, theta0, poses[:1]), repeat, 200),
+            per_call(lambda: step(theta0, poses[0]), repeat, 2000))
 
 
 def agreement() -> list[str]:
@@ -245,7 +249,8 @@ def verdict(ok: bool) -> str:
     return "holds" if ok else "FAILS"
 
 
-def render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, load, repeat, agree=None) -> str:
+def render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, load, repeat, agree=None,
+           via_point=math.nan) -> str:
     by = {(r.method, r.impl, r.lin): r for r in rows}
     us = lambda s: f"{s * 1e6:.2f}"
     lines = [BEGIN, "", "# Benchmark: Section 5's iterative IK (benchmarks/bench_ik.py)", "",
@@ -298,6 +303,8 @@ def render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, load,
               f"{g_reg.per_via_point / opw_single:.2f} |",
               f"| compiled guarded `solve_trajectory` on a single via-point (the fixed cost of a call) | "
               f"{us(one_call)} | {g_reg.per_via_point / one_call:.3f} |",
+              f"| compiled guarded `ViaPointSolver` call on a single via-point (robot, method, options checked once) | "
+              f"{us(via_point)} | {g_reg.per_via_point / via_point:.2f} |",
               f"| compiled guarded, the kernel alone per via-point | {us(marginal)} | "
               f"{g_reg.per_via_point / marginal:.2f} |", ""]
     goal1 = g_reg.per_via_point / pin_t
@@ -310,8 +317,10 @@ def render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, load,
               f"- One guarded via-point at most {GOAL_PIN_RATIO:g}× one Pinocchio `computeFrameJacobian` call: "
               f"{goal1:.1f}× within a LIN call ({g_reg.iterations / g_reg.n:.2f} iterations per via-point), "
               f"{marginal / pin_t:.1f}× for the kernel alone, {one_call / pin_t:.0f}× for a call on a single via-point "
-              f"(Python validation and result building) — **{verdict(goal1 <= GOAL_PIN_RATIO)}** per via-point "
-              f"of a LIN, **{verdict(one_call / pin_t <= GOAL_PIN_RATIO)}** for a lone via-point.",
+              f"(Python validation and result building), {via_point / pin_t:.1f}× for a `ViaPointSolver` call on a "
+              f"single via-point — **{verdict(goal1 <= GOAL_PIN_RATIO)}** per via-point of a LIN, "
+              f"**{verdict(via_point / pin_t <= GOAL_PIN_RATIO)}** for a lone via-point by `ViaPointSolver`, "
+              f"**{verdict(one_call / pin_t <= GOAL_PIN_RATIO)}** for a lone via-point by `solve_trajectory`.",
               f"- Guarded at most {GOAL_GUARD_OVER_PLAIN:g}× plain over the same LIN (compiled, kernel alone): "
               f"{goal2k:.2f}× on the regular LIN, {wrist_k:.2f}× on the wrist LIN — "
               f"**{verdict(max(goal2k, wrist_k) <= GOAL_GUARD_OVER_PLAIN)}**; whole calls {goal2:.2f}× and "
@@ -455,10 +464,11 @@ def main() -> None:
     batch, threads = batch_rows(rng, repeat)
     pin_t = pinocchio_call(rng, repeat)
     opw_batched, opw_single = opw_per_pose(lins["regular"][1], repeat)
-    one_call = fixed_cost(*lins["regular"], repeat)
+    one_call, via_point = fixed_cost(*lins["regular"], repeat)
     load1 = os.getloadavg()[0]
     agree = agreement() if args.agreement else None
-    text = render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, (load0, load1), repeat, agree)
+    text = render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, (load0, load1), repeat, agree,
+                  via_point)
     print(text)
     write_section(text, args.out)
 
