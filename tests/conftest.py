@@ -45,6 +45,7 @@ def built() -> Built:
     return Built()
 
 
+@pytest.hookimpl(tryfirst=True)             # before xdist reads the groups into the node ids
 def pytest_collection_modifyitems(config, items):
     """Under pytest-xdist (.ci/run runs the suite with `-n auto --dist loadgroup`), each test module
     runs whole on one worker, so that its module fixtures are built once; and every module that
