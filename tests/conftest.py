@@ -47,11 +47,19 @@ def built() -> Built:
 
 @pytest.hookimpl(tryfirst=True)             # before xdist reads the groups into the node ids
 def pytest_collection_modifyitems(config, items):
-    """Under pytest-xdist (.ci/run runs the suite with `-n auto --dist loadgroup`), each test module
-    runs whole on one worker, so that its module fixtures are built once; and every module that
-    reads the session's `built` results joins one group, so that each report is built once, not once
-    per worker."""
-    uses_built = {item.nodeid.split("::")[0] for item in items if "built" in getattr(item, "fixturenames", ())}
+    """Under pytest-xdist (.ci/run runs the suite with `-n auto --dist loadgroup`): the modules that
+    read the session's `built` results form one group, so that each report is built once, not once
+    per worker; a module whose tests share a module-scoped fixture stays on one worker, so that the
+    fixture is built once; every other test goes wherever a worker is free."""
+    def shared_scopes(item) -> set:
+        info = getattr(item, "_fixtureinfo", None)
+        defs = info.name2fixturedefs.values() if info is not None else ()
+        return {d[-1].scope for d in defs if d}
+
+    module_of = {item: item.nodeid.split("::")[0] for item in items}
+    built = {module_of[item] for item in items if "built" in getattr(item, "fixturenames", ())}
+    grouped = {module_of[item] for item in items if shared_scopes(item) & {"module", "class", "package"}}
     for item in items:
-        module = item.nodeid.split("::")[0]
-        item.add_marker(pytest.mark.xdist_group("built" if module in uses_built else module))
+        module = module_of[item]
+        if module in built or module in grouped:
+            item.add_marker(pytest.mark.xdist_group("built" if module in built else module))
