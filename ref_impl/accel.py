@@ -687,6 +687,7 @@ class ViaPointSolver:
     Returns (θ' (6,) a new array, NaN where not solved; the status).  Bad input raises the errors
     `solve_trajectory` raises, naming theta or pose; for the failure's message (or a via-point that
     fires more guards than the work log holds) the call is handed to `solve_trajectory`.
+    One solver holds one set of work arrays: not thread-safe (one solver per thread).
     """
 
     def __init__(self, robot: Robot, method: Any = "guarded", **options) -> None:

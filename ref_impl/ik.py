@@ -101,6 +101,8 @@ def _is_real(value: Any) -> bool:
 
 
 def _real(name: str, value: Any, unit: str) -> float:
+    if not _is_real(value):
+        raise TypeError(f"{name} must be a real number [{unit}], got {type(value).__name__} {value!r}")
     return real_scalar(value, name, unit)
 
 

@@ -33,8 +33,8 @@ def real_scalar(value: Any, name: str, unit: str) -> float:
     try:
         return float(value)
     except OverflowError:
-        raise ValueError(f"{name} must be finite [{unit}], got an integer of {int(value).bit_length()} bits, "
-                         "beyond the float range") from None
+        raise ValueError(f"{name} must be within the float range [{unit}], got an integer of "
+                         f"{int(value).bit_length()} bits") from None
 
 
 def _finite_real(name: str, value: Any, unit: str = "mm") -> float:
@@ -46,7 +46,7 @@ def _finite_real(name: str, value: Any, unit: str = "mm") -> float:
 
 
 def real_array(x: Any, name: str, described: str) -> np.ndarray:
-    """float64 array of x (a view if x is already a real ndarray), else TypeError naming the
+    """float64 array of x (x itself if it is a float64 ndarray), else TypeError naming the
     argument: x is not numeric (str, bool, complex, object, ragged).  `described` completes
     "{name} must be …", e.g. "a real array [mm]".  Finiteness is the caller's check."""
     if isinstance(x, np.ndarray) and x.dtype.kind in "fiu":

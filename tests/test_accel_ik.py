@@ -391,3 +391,38 @@ def test_via_point_solver_checks_its_input_as_solve_trajectory_does():
     far[:3, 3] *= 100.0
     theta, status = step(q, far)
     assert status is ik.Status.UNREACHABLE and np.isnan(theta).all()
+
+
+def test_via_point_solver_with_the_limits_checked_equals_solve_trajectory_at_and_beyond_them():
+    step = accel.ViaPointSolver(ROBOT, "guarded")                    # check_limits=True, the default
+    lim = ROBOT.limits_array
+    rng = np.random.default_rng(SEED + 7)
+    statuses = set()
+    for _ in range(200):                     # starts near the limits: solutions inside, on and past them
+        q = np.where(rng.random(6) < 0.5, lim[:, 0], lim[:, 1]) * rng.uniform(0.97, 1.0, 6)
+        T = ri.forward_kinematics(ROBOT, q + rng.uniform(-0.05, 0.05, 6))
+        theta, status = step(q, T)
+        one = accel.solve_trajectory(ROBOT, q, T[None], "guarded")
+        assert status is one.status[0] and np.array_equal(theta, one.theta[0], equal_nan=True), q
+        statuses.add(status)
+    assert {ik.Status.CONVERGED, ik.Status.JOINT_LIMITS} <= statuses
+    T = ri.forward_kinematics(ROBOT, np.zeros(6))
+    on_limit = np.zeros(6)
+    on_limit[0] = lim[0, 1]                                          # exactly on it: inside
+    assert step(on_limit, T)[1] is accel.solve_trajectory(ROBOT, on_limit, T[None]).status[0]
+    on_limit[0] = np.nextafter(lim[0, 1], np.inf)                    # one ulp past it: refused, named
+    with pytest.raises(ValueError, match=r"theta: θ'1 = .* outside the limits"):
+        step(on_limit, T)
+
+
+def test_via_point_solver_hands_a_via_point_that_fires_more_guards_than_its_log_holds_to_solve_trajectory():
+    step = accel.ViaPointSolver(ROBOT, "guarded", check_limits=False)
+    theta0, poses = singular_lins(ROBOT)[1]                          # through θ'5 = 0: the guard fires
+    traj = accel.solve_trajectory(ROBOT, theta0, poses, check_limits=False)
+    k = int(np.flatnonzero(traj.guard_events)[0])
+    start = theta0 if k == 0 else traj.theta[k - 1]
+    expected = accel.solve_trajectory(ROBOT, start, poses[k][None], check_limits=False)
+    assert expected.guard_events[0] >= 1
+    step._log = np.empty((1, 0), dtype=np.int64)                     # no room: the kernel returns −2
+    theta, status = step(start, poses[k])
+    assert status is expected.status[0] and np.array_equal(theta, expected.theta[0])

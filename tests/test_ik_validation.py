@@ -488,5 +488,5 @@ def test_a_pose_on_the_stretched_arm_is_reachable_within_rounding():
 @pytest.mark.parametrize("option", ["tol_mm", "max_step", "damping", "gear_ratio", "sv_rtol"])
 def test_an_option_beyond_the_float_range_is_a_value_error_naming_it(option):
     T = ri.forward_kinematics(ROBOT, np.zeros(6))[None]
-    with pytest.raises(ValueError, match=f"{option} must be finite .*beyond the float range"):
+    with pytest.raises(ValueError, match=f"{option} must be within the float range"):
         ik.solve_trajectory(ROBOT, np.zeros(6), T, **{option: 10**400})

@@ -153,7 +153,7 @@ def test_limit_checks_need_a_robot(fn):
 
 def test_an_integer_beyond_the_float_range_is_a_value_error_naming_the_argument():
     # float(10**400) raises OverflowError; bad input must get the ValueError that names it
-    with pytest.raises(ValueError, match=r"l1 must be finite \[mm\], got an integer of 1329 bits"):
+    with pytest.raises(ValueError, match=r"l1 must be within the float range \[mm\], got an integer of 1329 bits"):
         ri.Robot(l1=10**400, l2=600.0, l3=120.0, lambda1=475.0, lambda4=720.0, lambda6=85.0)
-    with pytest.raises(ValueError, match="gear_ratio must be finite"):
+    with pytest.raises(ValueError, match="gear_ratio must be within the float range"):
         ri.minimal_increment(4096, 10**400)
