@@ -610,3 +610,14 @@ def test_pose_error_and_lin_and_circ_keep_a_rotation_next_to_pi():
     T_arc[:3, 3] += [100.0, 0.0, 0.0]
     arc = ik.circ_trajectory(ROBOT, Q0, T_mid, T_arc, 10.0, 0.5, frame="flange")
     assert np.allclose(arc[-1], T_arc, rtol=0, atol=fk_atol_mm(ROBOT))
+
+
+@pytest.mark.parametrize("option, unit", [("tol_mm", "mm"), ("gear_ratio", "1"), ("max_step", "rad"), ("damping", "1")])
+def test_an_integer_beyond_the_float_range_names_the_option_and_its_unit(option, unit):
+    with pytest.raises(ValueError, match=rf"{option} must be within the float range \[{unit}\]"):
+        ik.check_options(ROBOT, {option: 10 ** 400})
+
+
+def test_the_pose_gate_names_its_argument():
+    with pytest.raises(TypeError, match=r"T6 must be a real array \(4, 4\) \[mm\], got dtype"):
+        ik.wrist_centre_reachable(ROBOT, np.full((4, 4), "a"))
