@@ -141,16 +141,6 @@ VERDICTS: dict[str, str] = {
         'equivalent: every Bounds (crosscheck.tolerances) has equal linear rows and equal angular rows',
     'crosscheck.compare.x__fk_and_entries: lin_atol_mm=float(p.jac_atol[1, 0]), ang_atol=float(p.jac_atol[3, 0]),':
         'equivalent: every Bounds (crosscheck.tolerances) has equal linear rows and equal angular rows',
-    'crosscheck.compare.x__near_singular: "sigma_min_at_zero_ok": bool(np.all(sv[zero, -1] < sigma_zero_bound)),':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'crosscheck.compare.x__near_singular: "sign41_ok": _sign_ok(s, det41, near & (np.abs(det41) >= det41_atol)),':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'crosscheck.compare.x__near_singular: "sign41_ok": _sign_ok(s, det41, near | (np.abs(det41) > det41_atol)),':
-        'survives: on every set the cross-check builds the ±ε sign relation of (4.1) also holds far from the locus (ε up to 10⁻¹), so widening the mask changes no verdict',
-    'crosscheck.compare.x__near_singular: "slope41_ok": bool(np.all(np.abs(slope41 - order) < SLOPE_BAND)),':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'crosscheck.compare.x__near_singular: "slope_lib_ok": bool(np.all(np.abs(slope_lib - order) < SLOPE_BAND)),':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
     'crosscheck.compare.x__near_singular: det_d_low = (np.abs(det41) + det41_atol) / robot.reach_mm ** 3':
         'equivalent in practice: det41_atol/reach³ (≈ 10⁻¹⁶) is three orders below 2·RANK_RTOL·σ_max⁶, so adding instead of subtracting it moves no sample across the rank-6 requirement',
     'crosscheck.compare.x__near_singular: fit = (s.eps != 1) & near':
@@ -193,28 +183,14 @@ VERDICTS: dict[str, str] = {
         'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
     'crosscheck.section4.x_section4_claims: zero_ok = abs(det_dstar) <= zero_bound and abs(det_lu) <= lu_bound and p.value < lu_bound':
         'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'ref_impl.ik.x__check_pose: P = np.asarray(pose, )':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.ik.x__check_pose: P = np.asarray(pose, dtype=None)':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.ik.x__check_pose: if not (np.allclose(R.T @ R, np.eye(3), rtol=0, atol=POSE_ORTHO_ATOL) and np.linalg.det(R) >= 0 and np.array_equal(P[3], [0, 0, 0, 1])):':
-        'equivalent: a matrix that passed RᵀR ≈ I has det ≈ ±1, never 0',
     'ref_impl.ik.x__step: keep = sv >= opts["sv_rtol"] * sv[0]':
         'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
     'ref_impl.ik.x__step: lam = opts["damping"] * (1 - (w / w0)) if w <= w0 else 0.0':
         'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'ref_impl.ik.x_apply_guards: if abs(off) <= delta3:':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'ref_impl.ik.x_apply_guards: if abs(off5) <= delta5:':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'ref_impl.ik.x_apply_guards: names3 = ["theta3_star", "theta3_star-pi"] + ["theta3_double_star"] * 3':
-        'equivalent: zip stops at the (at most 4) loci: a longer list of names is never read',
     'ref_impl.ik.x_circ_trajectory: X[:, :3, 3] = center + np.einsum("NIJ,J->NI", rot, r0)':
         'equivalent: einsum subscripts are labels; upper-case letters name the same contraction',
     'ref_impl.ik.x_circ_trajectory: if ang(rm) >= sweep:':
         "equivalent: the mid point at the end's angle would be the end point, which makes the three points collinear (refused above)",
-    'ref_impl.ik.x_circ_trajectory: if math.sqrt(nn) < COLLINEAR_RTOL * math.sqrt(float(ab @ ab) * float(ac @ ac)):':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
     'ref_impl.ik.x_circ_trajectory: n = _steps(radius * sweep, 1.0, speed, None, dt)':
         'equivalent: with angular_speed None _steps does not read the angle',
     'ref_impl.ik.x_circ_trajectory: raise ValueError("INTERNAL: THE MID POINT IS NOT BETWEEN START AND END ON THE ARC")':
@@ -223,190 +199,46 @@ VERDICTS: dict[str, str] = {
         'equivalent (dead code): three points on a circle, oriented by the normal (b − a) × (c − a), have the mid point between start and end: this internal check cannot fire',
     'ref_impl.ik.x_circ_trajectory: raise ValueError(None)':
         'equivalent (dead code): three points on a circle, oriented by the normal (b − a) × (c − a), have the mid point between start and end: this internal check cannot fire',
-    'ref_impl.ik.x_joint_speed_check: limits = np.asarray(speed_limits, )':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.ik.x_joint_speed_check: limits = np.asarray(speed_limits, dtype=None)':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
     'ref_impl.ik.x_joint_speed_check: solved = ~np.isnan(ratio[:, 1])':
         'equivalent: an unsolved via-point has a NaN row: every column is NaN',
-    'ref_impl.ik.x_pose_error: dp = np.einsum("...KI,...K->...I", R, T_target[..., :3, 3] - T[..., :3, 3])':
-        'equivalent: einsum subscripts are labels; upper-case letters name the same contraction',
-    'ref_impl.ik.x_rotation_exp: axis = np.where(angle[..., None] > 0, w / np.where(angle > 0, angle, 1.0)[..., None], [0.0, 0.0, 2.0])':
-        "equivalent: at angle 0 the rotation is the identity whatever the axis (np.where's other branch is computed but not used)",
-    'ref_impl.ik.x_rotation_exp: axis = np.where(angle[..., None] > 0, w / np.where(angle > 0, angle, 1.0)[..., None], [0.0, 1.0, 1.0])':
-        "equivalent: at angle 0 the rotation is the identity whatever the axis (np.where's other branch is computed but not used)",
-    'ref_impl.ik.x_rotation_exp: axis = np.where(angle[..., None] > 0, w / np.where(angle > 0, angle, 1.0)[..., None], [1.0, 0.0, 1.0])':
-        "equivalent: at angle 0 the rotation is the identity whatever the axis (np.where's other branch is computed but not used)",
     'ref_impl.ik.x_rotation_exp: axis = np.where(angle[..., None] > 0, w / np.where(angle > 0, angle, 2.0)[..., None], [0.0, 0.0, 1.0])':
         "equivalent: at angle 0 the rotation is the identity whatever the axis (np.where's other branch is computed but not used)",
     'ref_impl.ik.x_rotation_exp: axis = np.where(angle[..., None] > 0, w / np.where(angle >= 0, angle, 1.0)[..., None], [0.0, 0.0, 1.0])':
         "equivalent: at angle 0 the rotation is the identity whatever the axis (np.where's other branch is computed but not used)",
-    'ref_impl.ik.x_rotation_exp: axis = np.where(angle[..., None] >= 0, w / np.where(angle > 0, angle, 1.0)[..., None], [0.0, 0.0, 1.0])':
-        "equivalent: at angle 0 the rotation is the identity whatever the axis (np.where's other branch is computed but not used)",
-    'ref_impl.ik.x_rotation_exp: w = np.asarray(w, )':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.ik.x_rotation_exp: w = np.asarray(w, dtype=None)':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.ik.x_rotation_log: R = np.asarray(R, )':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.ik.x_rotation_log: R = np.asarray(R, dtype=None)':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.ik.x_rotation_log: axis *= np.where(np.sum(axis * w[near_pi], +1, keepdims=True) < 0, -1.0, 1.0)':
-        'equivalent: on the 2-D arrays here axis=+1 is axis=-1',
-    'ref_impl.ik.x_rotation_log: axis *= np.where(np.sum(axis * w[near_pi], -1, keepdims=True) <= 0, -1.0, 1.0)':
-        'equivalent: Σ axis·w = 0 only at exactly π, where u·π and −u·π are the same rotation',
-    'ref_impl.ik.x_rotation_log: axis /= np.linalg.norm(axis, axis=+1, keepdims=True)':
-        'equivalent: on the 2-D arrays here axis=+1 is axis=-1',
-    'ref_impl.ik.x_rotation_log: axis /= np.where(np.sum(axis * w[near_pi], -1, keepdims=True) < 0, -1.0, 1.0)':
-        'equivalent: the factor is ±1, and dividing by ±1 is multiplying by it',
-    'ref_impl.ik.x_rotation_log: cos = np.clip((np.trace(R, axis1=-2, axis2=-1) - 1) / 2, -1.0, 2.0)   # |cos| ≤ 1 up to rounding':
-        'equivalent in practice: (tr R − 1)/2 leaves [−1, 1] only by rounding (≤ 2 u); arctan2 and the symmetric-part axis do not see that',
-    'ref_impl.ik.x_rotation_log: cos = np.clip((np.trace(R, axis1=-2, axis2=-1) - 1) / 2, -1.0, None)   # |cos| ≤ 1 up to rounding':
-        'equivalent in practice: (tr R − 1)/2 leaves [−1, 1] only by rounding (≤ 2 u); arctan2 and the symmetric-part axis do not see that',
-    'ref_impl.ik.x_rotation_log: cos = np.clip((np.trace(R, axis1=-2, axis2=-1) - 1) / 2, -2.0, 1.0)   # |cos| ≤ 1 up to rounding':
-        'equivalent in practice: (tr R − 1)/2 leaves [−1, 1] only by rounding (≤ 2 u); arctan2 and the symmetric-part axis do not see that',
-    'ref_impl.ik.x_rotation_log: cos = np.clip((np.trace(R, axis1=-2, axis2=-1) - 1) / 2, None, 1.0)   # |cos| ≤ 1 up to rounding':
-        'equivalent in practice: (tr R − 1)/2 leaves [−1, 1] only by rounding (≤ 2 u); arctan2 and the symmetric-part axis do not see that',
-    'ref_impl.ik.x_rotation_log: k = np.argmax(np.diagonal(B, axis1=-2, axis2=-1), axis=+1)':
-        'equivalent: on the 2-D arrays here axis=+1 is axis=-1',
-    'ref_impl.ik.x_rotation_log: near_pi = cos <= -0.99':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'ref_impl.ik.x_rotation_log: scale = np.where(s > 0, angle / s, 2.0)':
-        'equivalent: where s = 0 the skew part w is 0, so the scale multiplies zero (and next to π the symmetric part replaces it)',
-    'ref_impl.ik.x_rotation_log: with np.errstate(divide="ignore"):':
-        "equivalent: numpy's errstate only decides whether a RuntimeWarning is printed",
-    'ref_impl.ik.x_rotation_log: with np.errstate(invalid="ignore", ):':
-        "equivalent: numpy's errstate only decides whether a RuntimeWarning is printed",
-    'ref_impl.ik.x_rotation_log: with np.errstate(invalid="ignore", divide=None):':
-        "equivalent: numpy's errstate only decides whether a RuntimeWarning is printed",
-    'ref_impl.ik.x_rotation_log: with np.errstate(invalid=None, divide="ignore"):':
-        "equivalent: numpy's errstate only decides whether a RuntimeWarning is printed",
     'ref_impl.ik.x_solve_trajectory: big = float(np.max(np.abs(dtheta))) if (np.all(np.isfinite(dtheta))) or True else math.inf':
         'survives: a non-finite increment needs a non-finite Jacobian or error, which the validated inputs exclude; the guard against it is not reached by any test',
     'ref_impl.ik.x_solve_trajectory: events[k] = 1':
         'survives: only observable where a guard fires twice in one via-point, or after a Newton step, or at a later via-point with zero joint history; no IK test builds such a trajectory (the scenarios of crosscheck.ik_scenarios do, but they are slow)',
-    'ref_impl.ik.x_solve_trajectory: fired_log[k] = names':
-        'survives: only observable where a guard fires twice in one via-point, or after a Newton step, or at a later via-point with zero joint history; no IK test builds such a trajectory (the scenarios of crosscheck.ik_scenarios do, but they are slow)',
     'ref_impl.ik.x_solve_trajectory: for it in range(opts["max_iter"] + 2):':
         'equivalent: the loop breaks at it = max_iter, so the extra iteration never runs',
-    'ref_impl.ik.x_solve_trajectory: if big >= opts["max_step"]:':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
     'ref_impl.ik.x_solve_trajectory: if ep < opts["tol_mm"] and er <= opts["tol_rad"]:':
         'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
     'ref_impl.ik.x_solve_trajectory: if ep <= opts["tol_mm"] and er < opts["tol_rad"]:':
         'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'ref_impl.ik.x_solve_trajectory: if events[k] and ep < opts["tol_mm"] + guard_mm and er <= opts["tol_rad"] + guard_rad:':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'ref_impl.ik.x_solve_trajectory: if events[k] and ep <= opts["tol_mm"] + guard_mm and er < opts["tol_rad"] + guard_rad:':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'ref_impl.ik.x_solve_trajectory: if state in ("converged", "CONVERGED_GUARDED") and opts["check_limits"]:':
-        "survives: needs a via-point accepted within the guards' bound (converged_guarded) outside the joint limits",
-    'ref_impl.ik.x_solve_trajectory: if state in ("converged", "XXconverged_guardedXX") and opts["check_limits"]:':
-        "survives: needs a via-point accepted within the guards' bound (converged_guarded) outside the joint limits",
     'ref_impl.ik.x_solve_trajectory: increment = None':
         'survives: only observable where a guard fires twice in one via-point, or after a Newton step, or at a later via-point with zero joint history; no IK test builds such a trajectory (the scenarios of crosscheck.ik_scenarios do, but they are slow)',
     'ref_impl.ik.x_solve_trajectory: increment = corrected + theta':
         'survives: only observable where a guard fires twice in one via-point, or after a Newton step, or at a later via-point with zero joint history; no IK test builds such a trajectory (the scenarios of crosscheck.ik_scenarios do, but they are slow)',
-    'ref_impl.ik.x_solve_trajectory: increment = np.zeros(7)':
-        'equivalent: the history vectors are read at indices 2 and 4 only; a 7th zero is never used',
     'ref_impl.ik.x_solve_trajectory: just_guarded = False':
         'survives: only observable where a guard fires twice in one via-point, or after a Newton step, or at a later via-point with zero joint history; no IK test builds such a trajectory (the scenarios of crosscheck.ik_scenarios do, but they are slow)',
     'ref_impl.ik.x_solve_trajectory: just_guarded = None':
         'equivalent: None is falsy like False',
-    'ref_impl.ik.x_solve_trajectory: just_guarded = True':
-        'survives: only observable where a guard fires twice in one via-point, or after a Newton step, or at a later via-point with zero joint history; no IK test builds such a trajectory (the scenarios of crosscheck.ik_scenarios do, but they are slow)',
-    'ref_impl.ik.x_solve_trajectory: outside = np.flatnonzero((theta < lim[:, 0]) | (theta >= lim[:, 1]))':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'ref_impl.ik.x_solve_trajectory: outside = np.flatnonzero((theta <= lim[:, 0]) | (theta > lim[:, 1]))':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'ref_impl.ik.x_solve_trajectory: poses = np.asarray(poses, )':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.ik.x_solve_trajectory: poses = np.asarray(poses, dtype=None)':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.ik.x_solve_trajectory: previous_motion = None':
-        'survives: only observable where a guard fires twice in one via-point, or after a Newton step, or at a later via-point with zero joint history; no IK test builds such a trajectory (the scenarios of crosscheck.ik_scenarios do, but they are slow)',
-    'ref_impl.ik.x_solve_trajectory: previous_motion = np.zeros(7)':
-        'equivalent: the history vectors are read at indices 2 and 4 only; a 7th zero is never used',
     'ref_impl.ik.x_solve_trajectory: previous_motion = theta + start':
         'survives: only observable where a guard fires twice in one via-point, or after a Newton step, or at a later via-point with zero joint history; no IK test builds such a trajectory (the scenarios of crosscheck.ik_scenarios do, but they are slow)',
-    'ref_impl.ik.x_solve_trajectory: state, message = "max_iterations", "XXXX"':
-        'equivalent: the initial message is replaced before any failure is reported',
-    'ref_impl.ik.x_wrist_centre_reachable: if any(lo < x <= hi for x in d):':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'ref_impl.ik.x_wrist_centre_reachable: if any(lo <= x < hi for x in d):':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
     'ref_impl.jacobian.x_jacobian: flat = q.reshape(-2, N_JOINTS)':
         "equivalent: numpy's reshape takes any negative size as the one inferred dimension",
     'ref_impl.jacobian.x_jacobian_from_links: omega = np.einsum("...KR,...K->...R", R, u)':
         'equivalent: einsum subscripts are labels; upper-case letters name the same contraction',
-    'ref_impl.jacobian.x_jacobian_from_links: u = np.asarray(axes, )':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.jacobian.x_jacobian_from_links: u = np.asarray(axes, dtype=None)':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
     'ref_impl.jacobian.x_jacobian_from_links: u_cross_d = np.stack([-d[..., 1], d[..., 0], np.zeros_like(d[..., 1])], axis=-1)':
         'equivalent: d[..., 0] and d[..., 1] have the same shape and dtype: zeros_like gives the same zeros',
     'ref_impl.jacobian.x_jacobian_from_links: v = np.einsum("...KR,...K->...R", R, np.cross(u, d))':
         'equivalent: einsum subscripts are labels; upper-case letters name the same contraction',
     'ref_impl.jacobian.x_jacobian_from_links: v = np.einsum("...KR,...K->...R", R, u_cross_d)':
         'equivalent: einsum subscripts are labels; upper-case letters name the same contraction',
-    'ref_impl.kinematics.x_axis_angle_matrix: theta = np.asarray(theta, )':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.kinematics.x_axis_angle_matrix: theta = np.asarray(theta, dtype=None)':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.kinematics.x_axis_angle_matrix: u = np.asarray(axes, )':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.kinematics.x_axis_angle_matrix: u = np.asarray(axes, dtype=None)':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.kinematics.x_dh_transform: theta, d, a, ca, sa = np.broadcast_arrays(*(np.asarray(x, )':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.kinematics.x_dh_transform: theta, d, a, ca, sa = np.broadcast_arrays(*(np.asarray(x, dtype=None)':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
     'ref_impl.robots.x__origin: T[:3, 3] = np.asarray(xyz, ) * MM_PER_M':
         'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
     'ref_impl.robots.x__origin: T[:3, 3] = np.asarray(xyz, dtype=None) * MM_PER_M':
         'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.robots.x_from_vendor_chain: P1, O1 = _closest_points(p[0], u[0], p[1], u[2])':
-        'equivalent: axes 2 and 3 are parallel (checked just before), so the line through joint 2 along u₃ is the line along u₂',
-    'ref_impl.robots.x_from_vendor_chain: axes.append(_unit(T[:3, :3] @ np.asarray(j.axis, )))':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.robots.x_from_vendor_chain: axes.append(_unit(T[:3, :3] @ np.asarray(j.axis, dtype=None)))':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.robots.x_from_vendor_chain: ez = np.array([0.0, 0.0, 2.0])':
-        'equivalent: ez scaled by 2 keeps the sign of u₀·ez',
-    'ref_impl.robots.x_from_vendor_chain: f"wrist axes 4 and 5 do not meet (distance {np.linalg.norm(c4 + c5):.6g} mm)")':
-        'message: only the distance printed in the error message changes (c4 + c5 instead of c4 − c5)',
-    'ref_impl.robots.x_from_vendor_chain: for a, b, rel in ((0, 1, "⊥"), (1, 2, "XX∥XX"), (2, 3, "⊥"), (3, 4, "⊥"), (4, 5, "⊥")):':
-        'equivalent: rel is only compared with "⊥"; any other text means parallel',
-    'ref_impl.robots.x_from_vendor_chain: lam1, l1 = float(z0 @ (O1 + O0)), float(x0 @ (O1 - O0))':
-        'equivalent: O₀ is on axis 1 level with the vendor base origin, so z₀·O₀ = 0 and z₀·(O₁ + O₀) = z₀·(O₁ − O₀)',
-    'ref_impl.robots.x_from_vendor_chain: lateral = float(u[2] @ (wc - O1))':
-        'message: |lateral| is what is checked and u₃ = ±u₂ (parallel, checked before): only the sign printed in the error message can change',
-    'ref_impl.robots.x_from_vendor_chain: require(abs(lateral) < GEOMETRY_ATOL, f"a lateral offset of {lateral:.6g} mm between joint 2 and the wrist centre")':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'ref_impl.robots.x_from_vendor_chain: require(c < GEOMETRY_ATOL if rel == "⊥" else abs(c - 1) <= GEOMETRY_ATOL,':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'ref_impl.robots.x_from_vendor_chain: require(c <= GEOMETRY_ATOL if rel == "⊥" else abs(c - 1) < GEOMETRY_ATOL,':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'ref_impl.robots.x_from_vendor_chain: require(d6 < GEOMETRY_ATOL, f"wrist axis 6 misses the wrist centre by {d6:.6g} mm")':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'ref_impl.robots.x_from_vendor_chain: require(np.linalg.norm((O3 - O2) - l3 * x3) < GEOMETRY_ATOL, "axis 4 does not cross the arm plane at right angles")':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'ref_impl.robots.x_from_vendor_chain: require(np.linalg.norm((O3 - O2) - l3 * x3) <= GEOMETRY_ATOL, "AXIS 4 DOES NOT CROSS THE ARM PLANE AT RIGHT ANGLES")':
-        "equivalent (dead code): after 'axes 3 ⊥ 4' and 'no lateral offset', O₃ − O₂ is ⊥ axis 4 and ⊥ u₂, so it is l₃·x₃ and this check cannot fail",
-    'ref_impl.robots.x_from_vendor_chain: require(np.linalg.norm((O3 - O2) - l3 * x3) <= GEOMETRY_ATOL, "XXaxis 4 does not cross the arm plane at right anglesXX")':
-        "equivalent (dead code): after 'axes 3 ⊥ 4' and 'no lateral offset', O₃ − O₂ is ⊥ axis 4 and ⊥ u₂, so it is l₃·x₃ and this check cannot fail",
-    'ref_impl.robots.x_from_vendor_chain: require(np.linalg.norm((O3 - O2) - l3 * x3) <= GEOMETRY_ATOL, None)':
-        "equivalent (dead code): after 'axes 3 ⊥ 4' and 'no lateral offset', O₃ − O₂ is ⊥ axis 4 and ⊥ u₂, so it is l₃·x₃ and this check cannot fail",
-    'ref_impl.robots.x_from_vendor_chain: require(np.linalg.norm(c4 - c5) < GEOMETRY_ATOL,':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'ref_impl.robots.x_from_vendor_chain: x0 = _unit(radial) if np.linalg.norm(radial) > GEOMETRY_ATOL else _unit((O1 - P1) + ((O1 - P1) @ z0) * z0)':
-        'equivalent: O₁ − P₁ is the common normal of axes 1 and 2, so it is ⊥ z₀ and its z₀ component (added or subtracted) is 0',
-    'ref_impl.robots.x_from_vendor_chain: x0 = _unit(radial) if np.linalg.norm(radial) >= GEOMETRY_ATOL else _unit((O1 - P1) - ((O1 - P1) @ z0) * z0)':
-        'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'ref_impl.robots.x_from_vendor_chain: z3 = u[3] if u[3] @ (wc - O3) > 0 else -u[3]':
-        'equivalent: u₃·(wc − O₃) = ±λ₄ is 0 only for λ₄ = 0, where either direction of z₃ describes the chain',
-    'ref_impl.robots.x_from_vendor_chain: z3 = u[3] if u[3] @ (wc - O3) >= 1 else -u[3]':
-        'equivalent in practice: u₃·(wc − O₃) = ±λ₄, and |λ₄| ≥ 1 mm for any arm',
     'ref_impl.robots.x_vendor_flange_jacobian: J6 = jacobian(robot, theta_from_vendor(robot, q)) / np.asarray(robot.joint_signs)':
         'equivalent: the factor is ±1, and dividing by ±1 is multiplying by it',
     'ref_impl.robots.x_vendor_flange_jacobian: return np.concatenate([np.einsum("KI,...KJ->...IJ", R, v), np.einsum("ki,...kj->...ij", R, w)], axis=-2)':
@@ -429,34 +261,14 @@ VERDICTS: dict[str, str] = {
         "equivalent: the double-double Θ'3* needs 32 digits; the series stopping one term earlier or later (at 10⁻³⁵ … 10⁻⁴⁷) changes none of them, and 1e-4 = 1E-4",
     'ref_impl.singularities.x__atan_decimal: while abs(z) >= Decimal("1e-4"):':
         'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'ref_impl.singularities.x__shifts_within: shifted = angles[..., None] - 2 * np.pi * np.array([-1.0, 0.0, 1.0])':
-        'equivalent: the shifts −2π, 0, 2π are the same set with either sign',
-    'ref_impl.singularities.x_dimensionless_jacobian: J = np.asarray(J, )':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.singularities.x_dimensionless_jacobian: J = np.asarray(J, dtype=None)':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
     'ref_impl.singularities.x_jacobian_rank: sv = np.linalg.svd(dimensionless_jacobian(robot, jacobian(robot, q)), compute_uv=None)':
         'equivalent: compute_uv=None is falsy like False: numpy returns the singular values only',
-    'ref_impl.singularities.x_locus_reachability: dstar_in = np.where(np.isnan(dstar), None, _shifts_within(np.nan_to_num(dstar), lim[2, 0], lim[2, 1]))':
-        'equivalent: None and False are both falsy for the .any() that reads the array',
-    'ref_impl.singularities.x_locus_reachability: reach_any = dstar_in.any(axis=+1)':
-        'equivalent: on the 2-D arrays here axis=+1 is axis=-1',
-    'ref_impl.singularities.x_singular_theta3_double_star: if isinstance(theta2, (str, bytes)) or np.asarray(theta2).dtype.kind not in "XXfiuXX":':
-        "equivalent: the kinds f, i, u are still in the text, and no numpy dtype kind is 'X'",
     'ref_impl.singularities.x_singular_theta3_double_star: if l3 > 1:':
         'survives: for 0 < l₃ ≤ 1 mm the other, algebraically equal half-angle form is used; it loses accuracy only where √D ≈ l₃ ≤ 1 mm, a configuration no test builds',
     'ref_impl.singularities.x_singular_theta3_double_star: if l3 >= 0:':
         'equivalent: at l₃ = 0 the two half-angle forms (−l₃ ± √D)/(λ₄ + K) and (K − λ₄)/(−l₃ ∓ √D) are equal and neither numerator cancels',
     'ref_impl.singularities.x_singular_theta3_double_star: root = np.sqrt(np.where(disc > 0, disc, np.nan))':
         'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'ref_impl.singularities.x_singular_theta3_double_star: theta2 = np.asarray(theta2, )':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.singularities.x_singular_theta3_double_star: theta2 = np.asarray(theta2, dtype=None)':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.singularities.x_theta3_double_star_discriminant: theta2 = np.asarray(theta2, )':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
-    'ref_impl.singularities.x_theta3_double_star_discriminant: theta2 = np.asarray(theta2, dtype=None)':
-        'equivalent: without dtype=float64 an int input stays int only until np.sin/np.cos or a product with a float, which give the same float64 values (the argument is a real array)',
     'crosscheck.compare.x__near_singular: sigma_min_at_zero_ok=bool(np.all(sv[zero, -1] < sigma_zero_bound)),':
         'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
     'crosscheck.compare.x__near_singular: sign41_ok=_sign_ok(s, det41, near & (np.abs(det41) >= det41_atol)),':
@@ -467,20 +279,6 @@ VERDICTS: dict[str, str] = {
         'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
     'crosscheck.compare.xǁCrosscheckResultǁ__post_init__: raise ValueError(None)':
         "message: only the error message's text changes (the ValueError is still raised)",
-    'ref_impl.ik.x__as_real_array: arr = None':
-        'equivalent: np.asarray of an ndarray returns that array itself, so skipping the isinstance shortcut gives the same object',
-    'ref_impl.ik.x__as_real_array: arr = value if (isinstance(value, np.ndarray)) and False else None':
-        'equivalent: np.asarray of an ndarray returns that array itself, so skipping the isinstance shortcut gives the same object',
-    'ref_impl.ik.x__as_real_array: if arr.dtype.kind not in "XXfiuXX":':
-        "equivalent: the kinds f, i, u are still in the text, and no numpy dtype kind is 'X'",
-    'ref_impl.ik.x__as_real_array: return arr.astype(None, copy=False)':
-        'equivalent: astype(None) is astype(float64): numpy reads dtype None as the default float64',
-    'ref_impl.ik.x__as_real_array: return arr.astype(np.float64, )':
-        'equivalent: whether astype copies matters only to a caller that writes into the result; every caller (ik, accel) only reads it',
-    'ref_impl.ik.x__as_real_array: return arr.astype(np.float64, copy=None)':
-        'equivalent: whether astype copies matters only to a caller that writes into the result; every caller (ik, accel) only reads it',
-    'ref_impl.ik.x__as_real_array: return arr.astype(np.float64, copy=True)':
-        'equivalent: whether astype copies matters only to a caller that writes into the result; every caller (ik, accel) only reads it',
     'ref_impl.ik.x__first: return tuple(int(i) for i in np.argwhere(mask)[0]) if (mask.ndim) or True else ()':
         'equivalent: for a 0-d mask np.argwhere gives one empty index, so the tuple is () either way',
     'ref_impl.ik.x__guards: if abs(off) <= delta3:':
@@ -992,7 +790,7 @@ def render(summary: Summary, command: str) -> str:
     if messages:
         lines += ["### Error-message texts", "", "Only the characters of an error message change (XX…XX, case); the "
                   "tests match the message's content:", "", ", ".join(f"`{m.name}`" for m in messages), ""]
-    used = {m.key for m in survivors}
+    used = {m.key for m in mutants if m.status not in STATUS_DETECTED}     # message verdicts are used too
     stale = sorted(set(VERDICTS) - used)
     if stale:
         lines += ["## Verdicts that matched no surviving mutant (killed now, or the code moved)", ""]
