@@ -467,7 +467,7 @@ def build_ik_peers(robots: Iterable[ri.Robot] | None = None, seed: int = sc.SCEN
 # -- text -------------------------------------------------------------------------------------------
 
 #: Where the timings of the same windows are (the report stays deterministic: no timings in it).
-TIMINGS = "benchmarks/results.md, section \"Singular-LIN benchmark: time per via-point\" (benchmarks/bench_ik.py --peers)"
+TIMINGS = "benchmarks/results.md, section \"Benchmark: the singular-LIN benchmark, time per via-point\" (benchmarks/bench_ik.py --peers)"
 _SINGULAR = (sc.ScenarioKind.HOME, sc.ScenarioKind.FROM, sc.ScenarioKind.THROUGH)
 
 

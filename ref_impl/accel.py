@@ -19,7 +19,7 @@ import numpy as np
 from . import ik
 from .jacobian import closed_form_entries
 from .robot import N_JOINTS, Robot, as_joint_array, check_within_limits, require_robot
-from .singularities import _PI_HI, _PI_LO, _decimal_to_dd, _elbow_zeros_decimal, _forearm_radius, theta3_star_roots
+from .singularities import _PI_A, _PI_B, _PI_HI, _PI_LO, _decimal_to_dd, _elbow_zeros_decimal, _forearm_radius, theta3_star_roots
 from .tolerances import (WRIST_DISTANCE_REL, EPS, JACOBI_ORTHO_RTOL, POSE_DET_ATOL, POSE_ORTHO_ATOL, ROTATION_LOG_NEAR_PI_COS,
                          factor_atol_mm)
 
@@ -92,12 +92,22 @@ def _jacobian_kernel(q, l1, l2, l3, lam4, lam6, J):
 
 
 @_njit()
+def _two_sum(a, b):
+    """(s, e): s = fl(a + b) and s + e = a + b exactly (Knuth's TwoSum, as `singularities._two_sum`)."""
+    s = a + b
+    bb = s - a
+    return s, (a - (s - bb)) + (b - bb)
+
+
+@_njit()
 def _elbow_distance(theta3, z_hi, z_lo):
     """`singularities.elbow_distance` for one θ'₃: −sin(θ'₃ − Z) from the nearest zero Z + kπ,
-    Z = z_hi + z_lo in double-double, π = _PI_HI + _PI_LO (k·_PI_HI exact for |k| ≤ 2)."""
-    t = theta3 - z_hi
-    k = np.rint(t / _PI_HI)
-    t = (t - k * _PI_HI) - (z_lo + k * _PI_LO)
+    Z = z_hi + z_lo in double-double and Z + kπ summed by TwoSum with π split so that k·_PI_A and
+    k·_PI_B are exact, so θ'₃ − zh is exact next to every zero (Sterbenz)."""
+    k = np.rint((theta3 - z_hi) / _PI_HI)
+    s1, e1 = _two_sum(z_hi, k * _PI_A)
+    zh, e2 = _two_sum(s1, k * _PI_B)
+    t = (theta3 - zh) - ((e1 + e2) + (z_lo + k * _PI_LO))
     return -(1.0 if k % 2 == 0 else -1.0) * math.sin(t)
 
 

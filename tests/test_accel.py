@@ -31,17 +31,20 @@ def test_accel_det_equals_the_distance_form_4_1(robot, rng):
 def test_accel_det_keeps_its_digits_at_the_elbow_locus_where_the_printed_form_cancels(robot, rng):
     # θ'3 = Θ'3* + ε: the distance form is accurate to a few u relative, the printed λ4C3 − l3S3 to
     # u/ε; the two compiled and NumPy distance forms agree to the few u of their five factors
+    # — beside both zeros Z and Z − π and beside Z + 2π, where the nearest zero is Z + kπ, k ≠ 0
     eps = np.logspace(-12, -4, 50)
-    q = random_q(rng, robot, len(eps))
-    q[:, 2] = ri.singular_theta3_star(robot) + eps
-    q[:, 4] = 1.0                                                 # away from the wrist locus
-    ref = ri.jacobian_det(robot, q)
-    shoulder = np.abs(ri.singular_factors(robot, q)[:, 2])
-    far = shoulder > 1e-3 * robot.reach_mm                        # and from the shoulder locus
-    rel = np.abs(accel.jacobian_det(robot, q) - ref)[far] / np.abs(ref[far])
-    assert far.sum() >= 25 and rel.max() <= 32 * EPS, worst(rel)
-    printed = np.abs(ri.jacobian_det_printed(robot, q) - ref)[far] / np.abs(ref[far])
-    assert printed.max() > 1e3 * rel.max()                        # the witness can tell the two apart
+    zeros = list(ri.theta3_star_roots(robot)) + [ri.theta3_star_roots(robot)[0] + 2 * np.pi]
+    for zero in zeros:
+        q = random_q(rng, robot, len(eps))
+        q[:, 2] = zero + eps
+        q[:, 4] = 1.0                                             # away from the wrist locus
+        ref = ri.jacobian_det(robot, q)
+        shoulder = np.abs(ri.singular_factors(robot, q)[:, 2])
+        far = shoulder > 1e-3 * robot.reach_mm                    # and from the shoulder locus
+        rel = np.abs(accel.jacobian_det(robot, q) - ref)[far] / np.abs(ref[far])
+        assert far.sum() >= 25 and rel.max() <= 32 * EPS, (zero, worst(rel))
+        printed = np.abs(ri.jacobian_det_printed(robot, q) - ref)[far] / np.abs(ref[far])
+        assert printed.max() > 1e3 * rel.max()                    # the witness can tell the two apart
 
 
 def _peak_over_output(fn, n):
