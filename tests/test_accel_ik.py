@@ -2,6 +2,7 @@
 via-point by via-point: the same statuses, iterations, guards fired and messages, θ' within
 `ik_solution_atol` — on LINs built here, on every IK scenario of every catalogue robot, and on
 seeded random LINs.  Speed is measured in benchmarks/bench_ik.py, never here."""
+import dataclasses
 import math
 import re
 
@@ -66,13 +67,18 @@ def assert_same_result(robot, theta0, poses, ref, acc):
     tr, ta, P = ref.theta[solved], acc.theta[solved], poses[solved]
     r_ref = ik.pose_error(ri.forward_kinematics(robot, tr), P)     # recomputed by the NumPy FK
     r_acc = ik.pose_error(ri.forward_kinematics(robot, ta), P)
+    # each θ' has the error its result reports, to the rounding floor of a recomputed pose error
+    floor = pose_error_atol(robot)
+    for res, r in ((ref, r_ref), (acc, r_acc)):
+        over = np.maximum(np.linalg.norm(r[:, :3], axis=1) - res.position_error_mm[solved] - 2 * np.linalg.norm(floor[:3]),
+                          np.linalg.norm(r[:, 3:], axis=1) - res.orientation_error_rad[solved] - 2 * np.linalg.norm(floor[3:]))
+        assert np.all(over <= 0), f"via-point {np.flatnonzero(solved)[np.argmax(over)]}: θ' off the error it reports"
     J = ri.jacobian(robot, tr)
     diff = np.linalg.norm(ta - tr, axis=1)
     bound = np.array([ik_solution_atol(robot, J[i], r_ref[i], r_acc[i]) for i in range(len(tr))])
     k = int(np.argmax(diff / bound))
     assert np.all(diff <= bound), f"via-point {np.flatnonzero(solved)[k]}: |Δθ'| = {diff[k]:.3g} > {bound[k]:.3g} rad"
     # the errors each reports: the FK's displacement over Δθ' plus both rounding floors
-    floor = pose_error_atol(robot)
     lin = np.linalg.norm(J[:, :3], ord=2, axis=(1, 2)) * diff + 2 * np.linalg.norm(floor[:3])
     ang = np.linalg.norm(J[:, 3:], ord=2, axis=(1, 2)) * diff + 2 * np.linalg.norm(floor[3:])
     assert np.all(np.abs(acc.position_error_mm[solved] - ref.position_error_mm[solved]) <= lin)
@@ -426,3 +432,21 @@ def test_via_point_solver_hands_a_via_point_that_fires_more_guards_than_its_log_
     step._log = np.empty((1, 0), dtype=np.int64)                     # no room: the kernel returns −2
     theta, status = step(start, poses[k])
     assert status is expected.status[0] and np.array_equal(theta, expected.theta[0])
+
+
+def test_the_equality_check_refuses_a_solution_off_by_a_few_times_its_bound():
+    # the twin of ik_solution_atol and pose_error_atol: assert_same_result passes the compiled result
+    # and refuses it with one via-point's θ' moved by 4× ik_solution_atol along the direction the FK
+    # sees most (its reported errors left as they were)
+    theta0, poses = random_lins(ROBOT, np.random.default_rng(SEED), 1)[0]
+    ref, acc = _both(ROBOT, theta0, poses, "guarded")
+    assert_same_result(ROBOT, theta0, poses, ref, acc)
+    k = len(poses) // 2
+    J = ri.jacobian(ROBOT, ref.theta[k])
+    r = ik.pose_error(ri.forward_kinematics(ROBOT, ref.theta[k]), poses[k])
+    bound = ik_solution_atol(ROBOT, J, r, r)
+    direction = np.linalg.svd(ri.dimensionless_jacobian(ROBOT, J))[2][0]
+    moved = dataclasses.replace(acc, theta=acc.theta.copy())
+    moved.theta[k] += 4 * bound * direction
+    with pytest.raises(AssertionError, match=f"via-point {k}: "):
+        assert_same_result(ROBOT, theta0, poses, ref, moved)

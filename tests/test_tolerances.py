@@ -41,7 +41,8 @@ bound as its comment derives it, transcribed, so that loosening the constant fai
 | guard_increment_bounds (GUARD_RESOLUTION_STEPS), MAX_ITER_LIMIT | ref_impl | tests/test_mutants_ik.py (both ends inclusive, one step beyond refused) | now |
 | vendor_flange_bounds | crosscheck.tolerances | test_vendor_flange_bounds_twin here (through report._vendor_errors) | now |
 | ROTATION_LOG_NEAR_PI_COS (a branch switch) | ref_impl.tolerances | accuracy on both sides: tests/test_mutants_ik.py (rotation log at π − 0.05, π − 10⁻⁶; pose error, LIN, CIRC at 3.1 rad) | — |
-| JACOBI_ORTHO_RTOL, ILL_CONDITIONED_COND, pose_error_atol, ik_solution_atol | ref_impl.tolerances (accel) | none: used as bounds in tests/test_accel_ik.py, no failing twin | — |
+| ik_solution_atol, pose_error_atol | ref_impl.tolerances (accel) | tests/test_accel_ik.py::test_the_equality_check_refuses_a_solution_off_by_a_few_times_its_bound (θ' moved by 4× the bound) | now |
+| JACOBI_ORTHO_RTOL, ILL_CONDITIONED_COND | ref_impl.tolerances (accel) | none: used as bounds in tests/test_accel_ik.py, no failing twin | — |
 | conditioning_bound | crosscheck.tolerances | test_conditioning_bound_twin here (AccuracyResult.failures) | now |
 | near_branch_rad (a report statistic), SLOPE_FIT_MAX_EPS (a fit range) | crosscheck | none | — |
 | IK_BACKWARD_REL (ik_joint_atol) | crosscheck.ik_truth | tests/test_ik_truth.py::test_crosscheck_ik_truth_joint_bound_has_a_twin (2·atol, relative to the constant) | before |
