@@ -12,15 +12,12 @@ from crosscheck import libraries as lib
 from crosscheck.libraries import Capability, opw
 from ref_impl import robots as rb
 
+from helpers import worst
+
 CATALOGUE = rb.catalogue()
 NAMES = list(CATALOGUE)
 #: Sample sizes: the paper's robot at the cross-check's default, the vendor robots smaller.
 SIZES = {name: (samples.DEFAULT_N_RANDOM, samples.DEFAULT_N_BASE) if name == "irb1400" else (500, 4) for name in NAMES}
-
-
-def worst(err: np.ndarray) -> str:
-    idx = np.unravel_index(np.argmax(err), err.shape)
-    return f"max {err[idx]:.3g} at index {tuple(int(i) for i in idx)}"
 
 
 def _sets(name):

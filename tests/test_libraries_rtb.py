@@ -14,14 +14,11 @@ from crosscheck.libraries import Capability, rtb
 from ref_impl import robots as rb
 from ref_impl.tolerances import EPS, FK_ROT_ATOL, det_rounding_bound, jacobian_det_atol
 
+from helpers import worst
+
 CATALOGUE = rb.catalogue()
 NAMES = list(CATALOGUE)
 SIZES = {name: (samples.DEFAULT_N_RANDOM, samples.DEFAULT_N_BASE) if name == "irb1400" else (300, 2) for name in NAMES}
-
-
-def worst(err: np.ndarray) -> str:
-    idx = np.unravel_index(np.argmax(err), err.shape)
-    return f"max {err[idx]:.3g} at index {tuple(int(i) for i in idx)}"
 
 
 def _sets(name):

@@ -44,7 +44,7 @@ import scipy
 from scipy.spatial.transform import RigidTransform
 
 import ref_impl as ri
-from ref_impl.robot import as_joint_array, require_robot
+from ref_impl.robot import as_joint_array, real_array, require_robot
 from ref_impl.tolerances import FK_ROT_ATOL
 
 from ..tolerances import float64_bounds
@@ -151,13 +151,7 @@ class Solver:
 def as_poses(T, name: str = "T6") -> np.ndarray:
     """The entry gate for poses: real, shape (..., 4, 4), finite, last row [0, 0, 0, 1], a rotation
     (|RᵀR − I| ≤ ROTATION_ATOL, det R > 0).  TypeError / ValueError naming the argument."""
-    try:
-        arr = np.asarray(T)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"{name} must be a real array of shape (..., 4, 4) [mm], got {T!r}") from exc
-    if arr.dtype.kind not in "fiu":
-        raise TypeError(f"{name} must be a real array of shape (..., 4, 4) [mm], got dtype {arr.dtype}")
-    arr = arr.astype(np.float64)
+    arr = real_array(T, name, "a real array of shape (..., 4, 4) [mm]")
     if arr.ndim < 2 or arr.shape[-2:] != (4, 4):
         raise ValueError(f"{name} must have shape (..., 4, 4) [mm], got {arr.shape}")
     if not np.all(np.isfinite(arr)):
