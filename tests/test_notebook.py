@@ -7,7 +7,9 @@ import ast
 import math
 import os
 import re
+import time
 from pathlib import Path
+from queue import Empty
 
 import nbformat
 import numpy as np
@@ -21,8 +23,42 @@ ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOK = ROOT / "notebooks" / "explore.ipynb"
 #: Per-cell limit of the headless run [s]: the slowest cell imports Pinocchio and torch.
 CELL_TIMEOUT_S = 300
+#: Longest wait on a kernel channel before its socket is polled again [s]: a wakeup that asyncio misses
+#: (jupyter/nbclient#312, seen here with ipywidgets under xdist) then delays a reply by at most this.
+POLL_SLICE_S = 0.5
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
+
+
+def _poll_in_slices(channel) -> None:
+    """Make `channel.get_msg(timeout)` wait in slices of POLL_SLICE_S, re-polling the socket each time.
+
+    nbclient waits for the execute reply with one `get_msg(timeout=CELL_TIMEOUT_S)`; when the event
+    loop misses the socket's wakeup, the reply, already there, is read only as that timeout runs out.
+    """
+    get_msg = channel.get_msg
+
+    async def sliced(timeout=None):
+        deadline = None if timeout is None else time.monotonic() + timeout
+        while True:
+            left = POLL_SLICE_S if deadline is None else min(POLL_SLICE_S, deadline - time.monotonic())
+            try:
+                return await get_msg(timeout=max(left, 0.0))
+            except Empty:
+                if deadline is not None and time.monotonic() >= deadline:
+                    raise
+
+    channel.get_msg = sliced
+
+
+class _SlicedPollClient(NotebookClient):
+    """nbclient's client whose shell and IOPub waits cannot sleep through a missed wakeup."""
+
+    async def async_start_new_kernel_client(self):
+        kc = await super().async_start_new_kernel_client()
+        _poll_in_slices(kc.shell_channel)
+        _poll_in_slices(kc.iopub_channel)
+        return kc
 
 
 def _execute(static: bool) -> nbformat.NotebookNode:
@@ -34,7 +70,7 @@ def _execute(static: bool) -> nbformat.NotebookNode:
             mp.setenv("EXPLORE_STATIC", "1")
         else:
             mp.delenv("EXPLORE_STATIC", raising=False)
-        NotebookClient(nb, timeout=CELL_TIMEOUT_S, kernel_name="python3",
+        _SlicedPollClient(nb, timeout=CELL_TIMEOUT_S, kernel_name="python3",
                        resources={"metadata": {"path": str(NOTEBOOK.parent)}}).execute()
     return nb
 
