@@ -205,26 +205,14 @@ VERDICTS: dict[str, str] = {
         "equivalent: at angle 0 the rotation is the identity whatever the axis (np.where's other branch is computed but not used)",
     'ref_impl.ik.x_rotation_exp: axis = np.where(angle[..., None] > 0, w / np.where(angle >= 0, angle, 1.0)[..., None], [0.0, 0.0, 1.0])':
         "equivalent: at angle 0 the rotation is the identity whatever the axis (np.where's other branch is computed but not used)",
-    'ref_impl.ik.x_solve_trajectory: big = float(np.max(np.abs(dtheta))) if (np.all(np.isfinite(dtheta))) or True else math.inf':
-        'survives: a non-finite increment needs a non-finite Jacobian or error, which the validated inputs exclude; the guard against it is not reached by any test',
-    'ref_impl.ik.x_solve_trajectory: events[k] = 1':
-        'survives: only observable where a guard fires twice in one via-point, or after a Newton step, or at a later via-point with zero joint history; no IK test builds such a trajectory (the scenarios of crosscheck.ik_scenarios do, but they are slow)',
     'ref_impl.ik.x_solve_trajectory: for it in range(opts["max_iter"] + 2):':
         'equivalent: the loop breaks at it = max_iter, so the extra iteration never runs',
     'ref_impl.ik.x_solve_trajectory: if ep < opts["tol_mm"] and er <= opts["tol_rad"]:':
         'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
     'ref_impl.ik.x_solve_trajectory: if ep <= opts["tol_mm"] and er < opts["tol_rad"]:':
         'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
-    'ref_impl.ik.x_solve_trajectory: increment = None':
-        'survives: only observable where a guard fires twice in one via-point, or after a Newton step, or at a later via-point with zero joint history; no IK test builds such a trajectory (the scenarios of crosscheck.ik_scenarios do, but they are slow)',
-    'ref_impl.ik.x_solve_trajectory: increment = corrected + theta':
-        'survives: only observable where a guard fires twice in one via-point, or after a Newton step, or at a later via-point with zero joint history; no IK test builds such a trajectory (the scenarios of crosscheck.ik_scenarios do, but they are slow)',
-    'ref_impl.ik.x_solve_trajectory: just_guarded = False':
-        'survives: only observable where a guard fires twice in one via-point, or after a Newton step, or at a later via-point with zero joint history; no IK test builds such a trajectory (the scenarios of crosscheck.ik_scenarios do, but they are slow)',
     'ref_impl.ik.x_solve_trajectory: just_guarded = None':
         'equivalent: None is falsy like False',
-    'ref_impl.ik.x_solve_trajectory: previous_motion = theta + start':
-        'survives: only observable where a guard fires twice in one via-point, or after a Newton step, or at a later via-point with zero joint history; no IK test builds such a trajectory (the scenarios of crosscheck.ik_scenarios do, but they are slow)',
     'ref_impl.jacobian.x_jacobian: flat = q.reshape(-2, N_JOINTS)':
         "equivalent: numpy's reshape takes any negative size as the one inferred dimension",
     'ref_impl.jacobian.x_jacobian_from_links: omega = np.einsum("...KR,...K->...R", R, u)':
@@ -263,8 +251,6 @@ VERDICTS: dict[str, str] = {
         'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
     'ref_impl.singularities.x_jacobian_rank: sv = np.linalg.svd(dimensionless_jacobian(robot, jacobian(robot, q)), compute_uv=None)':
         'equivalent: compute_uv=None is falsy like False: numpy returns the singular values only',
-    'ref_impl.singularities.x_singular_theta3_double_star: if l3 > 1:':
-        'survives: for 0 < l₃ ≤ 1 mm the other, algebraically equal half-angle form is used; it loses accuracy only where √D ≈ l₃ ≤ 1 mm, a configuration no test builds',
     'ref_impl.singularities.x_singular_theta3_double_star: if l3 >= 0:':
         'equivalent: at l₃ = 0 the two half-angle forms (−l₃ ± √D)/(λ₄ + K) and (K − λ₄)/(−l₃ ∓ √D) are equal and neither numerator cancels',
     'ref_impl.singularities.x_singular_theta3_double_star: root = np.sqrt(np.where(disc > 0, disc, np.nan))':
@@ -353,8 +339,6 @@ VERDICTS: dict[str, str] = {
         'equivalent: bound_mm and bound_rad are read only once events[k] > 0, and the guard branch that increments events[k] sets both first',
     'ref_impl.ik.x_solve_trajectory: bound_mm, bound_rad = 1.0, 0.0':
         'equivalent: bound_mm and bound_rad are read only once events[k] > 0, and the guard branch that increments events[k] sets both first',
-    'ref_impl.ik.x_solve_trajectory: fired_log[k] = fired':
-        "survives: `=` instead of `+=` loses a guard firing only where guards fire twice within one via-point (the log and guard_error_bound then lack the first); a killing test needs a via-point whose Newton steps bring θ'3 and then θ'5 (or θ'3 twice) onto their loci, which no fast test builds",
     'ref_impl.ik.x_solve_trajectory: if events[k] and ep < opts["tol_mm"] + bound_mm and er <= opts["tol_rad"] + bound_rad:':
         'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
     'ref_impl.ik.x_solve_trajectory: if events[k] and ep <= opts["tol_mm"] + bound_mm and er < opts["tol_rad"] + bound_rad:':

@@ -693,8 +693,7 @@ def solve_trajectory(robot: Robot, theta_start: Any, poses: Any, method: Method 
             if method.guarded and not just_guarded:   # θ'start(k) after a Newton step
                 corrected, fired = apply_guards(robot, theta, increment, previous_motion, delta, delta)
                 if fired:                              # Θ'end(k): corrected joints, others unchanged
-                    increment = corrected - theta
-                    theta = corrected
+                    theta = corrected                  # `increment` stays Newton's: a step precedes the next guards
                     events[k] += 1
                     fired_log[k] += fired
                     bound_mm, bound_rad = guard_error_bound(robot, delta, delta, fired_log[k])

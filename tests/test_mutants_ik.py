@@ -621,3 +621,107 @@ def test_an_integer_beyond_the_float_range_names_the_option_and_its_unit(option,
 def test_the_pose_gate_names_its_argument():
     with pytest.raises(TypeError, match=r"T6 must be a real array \(4, 4\) \[mm\], got dtype"):
         ik.wrist_centre_reachable(ROBOT, np.full((4, 4), "a"))
+
+
+# -- the guards within the solver: when they act, what they read, how they are counted ----------
+
+class _Spy:
+    """Records, in order, each via-point's start (`ik._wrist_centre`), each Newton increment
+    (`ik._step`) and each `ik.apply_guards` call with its inputs and the guards that fired."""
+
+    def __init__(self, monkeypatch):
+        self.events: list[tuple] = []
+        real_centre, real_step, real_guards = ik._wrist_centre, ik._step, ik.apply_guards
+
+        def centre(robot, T6):
+            self.events.append(("via-point",))
+            return real_centre(robot, T6)
+
+        def step(*args, **kwargs):
+            dtheta = real_step(*args, **kwargs)
+            self.events.append(("step", np.array(dtheta, copy=True)))
+            return dtheta
+
+        def guards(robot, theta, increment, motion, delta3, delta5):
+            corrected, fired = real_guards(robot, theta, increment, motion, delta3, delta5)
+            self.events.append(("guards", np.array(increment, copy=True), np.array(motion, copy=True), list(fired)))
+            return corrected, fired
+
+        monkeypatch.setattr(ik, "_wrist_centre", centre)
+        monkeypatch.setattr(ik, "_step", step)
+        monkeypatch.setattr(ik, "apply_guards", guards)
+
+    def per_via_point(self) -> list[list[tuple]]:
+        out: list[list[tuple]] = []
+        for ev in self.events:
+            if ev[0] == "via-point":
+                out.append([])
+            else:
+                out[-1].append(ev)
+        return out
+
+
+def _shoulder_target(theta2: float, root: int, beside: float) -> np.ndarray:
+    """Q0 with θ'2 = theta2 and θ'3 `beside`·Δθ'min off the shoulder locus Θ'3(root)**(θ'2)."""
+    q = Q0.copy()
+    q[1] = theta2
+    q[2] = ri.singular_theta3_double_star(ROBOT, theta2)[root] + beside * DELTA
+    return q
+
+
+def test_guards_fire_again_after_each_newton_step_and_every_firing_is_counted(monkeypatch):
+    """A target half a Δθ'min beside Θ'3** pulls θ'3 back into the guard's band after each correction:
+    the guards act on θ'start after a Newton step only (never twice in a row), read that step's
+    increment (0 before the first), and guard_events / guards_fired count every firing, in order."""
+    spy = _Spy(monkeypatch)
+    target = _shoulder_target(0.1, 0, 0.5)                # Θ'3(1)**(0.1) ≈ 82° lies past θ'3's limit
+    start = target + 0.03 * np.array([1, -1, 1, -1, 1, -1.0])
+    res = ik.solve_trajectory(ROBOT, start, _pose(target)[None], method="guarded", check_limits=False)
+    assert res.success and str(res.status[0]) == "converged_guarded"
+    (calls,) = spy.per_via_point()
+    fired = [ev[3] for ev in calls if ev[0] == "guards" and ev[3]]
+    assert len(fired) >= 2                                          # the case this test is for
+    assert res.guard_events[0] == len(fired)
+    assert res.guards_fired[0] == [g for f in fired for g in f]
+    last_step = np.zeros(6)
+    for before, ev in zip([("step",)] + calls, calls):
+        if ev[0] == "guards":
+            assert before[0] == "step", "the guards ran twice without a Newton step between"
+            assert np.array_equal(ev[1], last_step)                 # Δθ'(k−1): the last Newton increment
+        else:
+            last_step = ev[1]
+    bound = ik.guard_error_bound(ROBOT, DELTA, DELTA, res.guards_fired[0])
+    assert res.position_error_mm[0] <= ik.DEFAULTS["tol_mm"] + bound[0]
+    assert res.orientation_error_rad[0] <= ik.DEFAULTS["tol_rad"] + bound[1]
+
+
+def test_the_guards_read_the_previous_via_points_motion(monkeypatch):
+    """θ'start(k)'s guards choose a side from Δθ'(k−1) = θ'(k−1) − θ'(k−2) when the Newton increment
+    is still 0 (`_direction`): each via-point's first guard call gets exactly that (0 at k = 0)."""
+    spy = _Spy(monkeypatch)
+    q0 = np.zeros(6)
+    q0[4] = 0.02
+    T1 = _pose(q0)
+    T1[:3, 3] += [0.0, 0.0, -20.0]
+    poses = ik.lin_trajectory(ROBOT, q0, T1, 250.0, 0.004, frame="flange")
+    res = ik.solve_trajectory(ROBOT, q0, poses, method="guarded")
+    assert res.success and len(poses) >= 3
+    path = np.vstack([q0, q0, res.theta])                           # θ'(−2) = θ'(−1): no motion before
+    for k, calls in enumerate(spy.per_via_point()):
+        first = calls[0]
+        assert first[0] == "guards" and np.array_equal(first[1], np.zeros(6))
+        assert np.array_equal(first[2], path[k + 1] - path[k]), k
+
+
+@pytest.mark.parametrize("bad", [math.nan, math.inf])
+def test_a_non_finite_increment_is_divergence_of_infinite_size(monkeypatch, bad):
+    """Validated inputs give finite increments; should a step still return NaN or ±inf (injected
+    here), the via-point diverges, its size is reported as inf, and no θ' is returned for it."""
+    def broken(*args, **kwargs):
+        return np.array([0.0, bad, 0.0, 0.0, 0.0, 0.0])
+
+    monkeypatch.setattr(ik, "_step", broken)
+    res = ik.solve_trajectory(ROBOT, Q0, _pose(Q0 + 1e-3)[None], method="guarded")
+    assert not res.success and [str(s) for s in res.status] == ["diverged"] and res.failed_index == 0
+    assert "an increment of inf rad exceeds max_step" in res.message
+    assert np.all(np.isnan(res.theta[0]))

@@ -13,7 +13,7 @@ import pytest
 
 import ref_impl as ri
 from ref_impl import singularities as sg
-from ref_impl.tolerances import EPS, RANK_RTOL, factor_atol_mm, jacobian_det_atol
+from ref_impl.tolerances import EPS, RANK_RTOL, factor_atol_mm, jacobian_det_atol, root_atol_rad
 
 #: Signed variants: every branch of the elbow zero Z = atan2(λ₄, l₃) and of the Θ'₃** formula.
 ARMS = {
@@ -190,6 +190,26 @@ def test_double_star_roots_are_the_printed_pair(name, rng):
         resid = np.abs(np.sin(half) * den - np.cos(half) * num) / np.hypot(num, den)
         assert resid.max() <= 1e-12, (k, resid.max())
 
+
+def test_double_star_roots_of_a_short_l3_where_the_printed_denominator_vanishes():
+    """0 < l₃ ≤ 1 mm at the θ'₂ where λ₄ + l₂S₂ − l₁ = 0: the printed (−l₃ + √D)/(λ₄ + K) is then 0/0
+    up to rounding (√D → l₃), so the "+" root must come from the equal (K − λ₄)/(−l₃ − √D) for every
+    l₃ > 0; both roots zero the shoulder factor within its rounding (the root's rounding times its
+    slope R, plus the factor's own)."""
+    base = ri.IRB1400
+    robot = ri.Robot(l1=base.l1, l2=base.l2, l3=0.5, lambda1=base.lambda1, lambda4=base.lambda4,
+                     lambda6=base.lambda6)
+    atol = factor_atol_mm(robot) + root_atol_rad() * math.hypot(robot.lambda4, robot.l3)
+    t2 = math.asin((robot.l1 - robot.lambda4) / robot.l2)           # K = l2·S2 − l1 = −λ4
+    theta2 = np.concatenate([t2 + np.array([-1e-9, -1e-11, 0.0, 1e-11, 1e-9, 1e-7]),
+                             math.pi - t2 + np.array([-1e-9, 0.0, 1e-9])])
+    D = ri.theta3_double_star_discriminant(robot, theta2)
+    assert np.all(D > 0) and np.all(np.abs(np.sqrt(D) - robot.l3) <= 0.1 * robot.l3)   # √D ≈ l3 there
+    roots = ri.singular_theta3_double_star(robot, theta2)
+    q = np.zeros(roots.shape + (6,))
+    q[..., 1], q[..., 2] = theta2[:, None], roots
+    f = np.abs(ri.singular_factors(robot, q)[..., sg.SHOULDER])
+    assert f.max() <= atol, (f.max() / atol, atol)
 
 def test_locus_reachability_reports_the_angles_concerned():
     r = ri.IRB1400
