@@ -38,6 +38,40 @@ def _require_numba() -> None:
     if numba is None:
         raise ModuleNotFoundError("ref_impl.accel needs numba (pip install numba); "
                                   "ref_impl.jacobian, ref_impl.jacobian_det and ref_impl.ik need numpy only")
+    if not _cache_checked:
+        _drop_stale_cache()
+
+
+#: The other ref_impl sources the kernels compile in (the (3.15) entries, the tolerances and other
+#: module constants, frozen at compile time).  numba keys its disk cache on this file alone, so a
+#: kernel cached before one of them changed would keep the old formula or bound.
+_COMPILED_IN = ("jacobian.py", "robot.py", "singularities.py", "tolerances.py", "ik.py")
+_cache_checked = False
+
+
+def _sources_digest() -> int:
+    """62 bits of the SHA-256 of the sources in _COMPILED_IN (an int: numba freezes it as a constant)."""
+    import hashlib
+    from pathlib import Path
+    h = hashlib.sha256()
+    for name in _COMPILED_IN:
+        h.update(Path(__file__).with_name(name).read_bytes())
+    return int.from_bytes(h.digest()[:8], "little") >> 2
+
+
+_SOURCES_DIGEST = _sources_digest()
+
+
+def _drop_stale_cache() -> None:
+    """Before the first kernel runs: if the cached kernels were compiled from other sources than
+    _COMPILED_IN holds now, empty every kernel's disk cache, so that each compiles afresh."""
+    global _cache_checked
+    if _compiled_digest() != _SOURCES_DIGEST:
+        for f in list(globals().values()):
+            if isinstance(f, numba.core.dispatcher.Dispatcher) and f._cache is not None:
+                f._cache.flush()
+        _compiled_digest.recompile()
+    _cache_checked = True
 
 
 def _njit(parallel: bool = False):
@@ -57,6 +91,12 @@ if numba is not None:
 
 #: (3.15), one sample, compiled from the NumPy source.
 _entries = _njit()(closed_form_entries)
+
+
+@_njit()
+def _compiled_digest():
+    """_SOURCES_DIGEST as it was when the cached kernels were compiled."""
+    return _SOURCES_DIGEST
 
 
 @_njit()
@@ -538,8 +578,7 @@ def _solve_one(P, iopts, theta0, poses, out_theta, fout, iout, log, log_start, f
                 if fired > 0:
                     if used + fired > log.shape[0]:
                         return -2
-                    for i in range(6):
-                        increment[i] = corrected[i] - theta[i]
+                    for i in range(6):                 # `increment` stays Newton's (as in ref_impl.ik)
                         theta[i] = corrected[i]
                     events[k] += 1
                     for g in range(fired):

@@ -1,5 +1,6 @@
 """ref_impl.accel (numba kernels) held equal to the NumPy reference; memory asserted, speed not."""
 import tracemalloc
+from pathlib import Path
 
 import numpy as np
 
@@ -12,6 +13,36 @@ from helpers import random_q, worst
 
 def test_accel_is_available_in_the_suite():
     assert accel.available()             # numba is part of the README's install
+
+
+def test_kernels_cached_from_other_sources_are_compiled_afresh(monkeypatch):
+    """numba keys its disk cache on accel.py alone; the kernels also compile in the (3.15) entries and
+    the tolerances of other files.  When the digest of those sources differs from the one the cached
+    kernels carry, every kernel's cache is emptied before the first kernel runs (spied, not done)."""
+    kernels = [f for f in vars(accel).values() if isinstance(f, accel.numba.core.dispatcher.Dispatcher)]
+    assert accel._entries in kernels and accel._jacobi_svd in kernels and len(kernels) > 20
+    flushed, recompiled = [], []
+    for f in kernels:
+        monkeypatch.setattr(f._cache, "flush", lambda f=f: flushed.append(f))
+    monkeypatch.setattr(accel._compiled_digest, "recompile", lambda: recompiled.append(True))
+    for digest, stale in ((accel._SOURCES_DIGEST, False), (accel._SOURCES_DIGEST ^ 1, True)):
+        flushed.clear(), recompiled.clear()
+        monkeypatch.setattr(accel, "_SOURCES_DIGEST", digest)
+        monkeypatch.setattr(accel, "_cache_checked", False)
+        accel._require_numba()
+        assert accel._cache_checked
+        assert (sorted(map(id, flushed)), bool(recompiled)) == ((sorted(map(id, kernels)), True) if stale else ([], False))
+        accel._require_numba()                                  # checked once per process
+        assert len(flushed) == (len(kernels) if stale else 0)
+
+
+def test_the_digest_covers_every_other_source_the_kernels_read():
+    import ast
+    tree = ast.parse(Path(accel.__file__).read_text())
+    imported = {node.module for node in ast.walk(tree) if isinstance(node, ast.ImportFrom) and node.level == 1 and node.module}
+    imported |= {a.name for node in ast.walk(tree) if isinstance(node, ast.ImportFrom) and node.level == 1
+                 and node.module is None for a in node.names}
+    assert {f"{m}.py" for m in imported} <= set(accel._COMPILED_IN), imported
 
 
 def test_accel_jacobian_equals_the_numpy_closed_form(robot, rng):
