@@ -61,6 +61,33 @@ def body_jacobian_fd(fk, q: np.ndarray, h: float = FD_STEP) -> np.ndarray:
     return np.stack(cols, axis=-1)
 
 
+def dimensionless_sv(robot: ri.Robot, q) -> np.ndarray:
+    """Singular values of the dimensionless ⁶J₆ (linear rows over the reach) at θ' (..., 6), descending."""
+    return np.linalg.svd(ri.dimensionless_jacobian(robot, ri.jacobian(robot, q)), compute_uv=False)
+
+
+def beside_the_wrist_locus(robot: ri.Robot, q, measure, target: float) -> np.ndarray:
+    """q (6,) with θ'5 ∈ (0, 0.5] set so that measure(dimensionless σ's) = target, by bisection on
+    log θ'5; `measure` must grow as θ'5 → 0 (e.g. the condition number), with q far from the other
+    loci.  For placing a configuration at a chosen multiple of a conditioning bound."""
+    lo, hi = math.log(1e-14), math.log(0.5)
+    out = np.array(q, dtype=np.float64)
+
+    def value(t):
+        out[4] = math.exp(t)
+        return measure(dimensionless_sv(robot, out))
+
+    if not value(lo) > target > value(hi):
+        raise ValueError(f"target {target:g} not bracketed by θ'5 in [1e-14, 0.5]")
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if value(mid) > target else (lo, mid)
+        if hi - lo < 1e-12:
+            break
+    out[4] = math.exp(hi)
+    return out
+
+
 def worst(err: np.ndarray) -> str:
     """Where the largest error is, for assertion messages."""
     idx = np.unravel_index(np.argmax(err), err.shape)

@@ -12,7 +12,9 @@ import pytest
 import ref_impl as ri
 from crosscheck import ik_scenarios
 from ref_impl import accel, ik
-from ref_impl.tolerances import ILL_CONDITIONED_COND, SV_REL, ik_solution_atol, pose_error_atol, root_atol_rad
+from ref_impl.tolerances import EPS, ILL_CONDITIONED_COND, SV_REL, ik_solution_atol, pose_error_atol, root_atol_rad
+
+from helpers import beside_the_wrist_locus, dimensionless_sv
 
 ROBOT = ri.IRB1400
 #: Every increment, with and without the guards, and the adaptive DLS of the scenarios.
@@ -302,6 +304,36 @@ def test_jacobi_svd_converges_and_matches_lapack_near_and_far_from_the_loci():
         assert accel._jacobi_svd(A, V, sv), f"no convergence at {q[i]}"
         assert np.abs(np.sort(sv)[::-1] - ref[i]).max() <= SV_REL * ref[i, 0], q[i]
         assert np.allclose(A @ V.T, J[i], rtol=0, atol=SV_REL * ref[i, 0])   # A = UΣ, so UΣVᵀ = J
+
+
+@pytest.mark.parametrize("factor, rotated", [(3.0, True), (0.5, False)])
+def test_jacobi_orthogonality_is_decided_at_the_derived_threshold(factor, rotated):
+    """JACOBI_ORTHO_RTOL's twin: two columns whose dot product is 3× the derived 6·EPS·‖a_p‖‖a_q‖
+    (transcribed: 6-vector dot products carry ≤ 3·EPS, ×2) are rotated; at half of it they are left
+    orthogonal (V stays I).  A threshold widened past 3× leaves the first pair; one below ½× rotates
+    on noise."""
+    A = np.eye(6)
+    A[0, 1] = factor * 6 * EPS              # column 1 = e1 + t·e0: γ = t, ‖a0‖ = 1, ‖a1‖ = √(1 + t²)
+    V, sv = np.empty((6, 6)), np.empty(6)
+    accel._require_numba()                  # as every public entry does: a stale cache is compiled afresh
+    assert accel._jacobi_svd(A, V, sv)
+    assert (not np.array_equal(V, np.eye(6))) is rotated
+
+
+@pytest.mark.parametrize("factor, decided_from", [(3.0, 1), (1 / 3, 2)])
+def test_rounding_decides_a_plain_solve_from_the_derived_condition_number(factor, decided_from):
+    """ILL_CONDITIONED_COND's twin: the derived κ = EPS^(−1/2) (transcribed).  A plain result whose
+    via-point 1 starts at cond(J_s) = 3κ is compared only up to it; at κ/3 it is compared to its end."""
+    kappa = EPS ** -0.5
+    theta0 = np.array([0.3, 0.2, -0.4, 0.5, 0.5, 0.1])
+    sv0 = dimensionless_sv(ROBOT, theta0)
+    assert sv0[0] / sv0[-1] < kappa / 30
+    q1 = beside_the_wrist_locus(ROBOT, theta0, lambda sv: sv[0] / sv[-1], factor * kappa)
+    ref = ik.TrajectoryResult(ik.Method.PLAIN, True, np.stack([q1, theta0]), np.ones(2, dtype=int),
+                              [ik.Status.CONVERGED] * 2, "all 2 via-points solved", np.zeros(2), np.zeros(2),
+                              np.zeros(2), np.zeros(2, dtype=int), [[], []], None)
+    assert rounding_decided_from(ROBOT, theta0, ref) == decided_from
+    assert rounding_decided_from(ROBOT, theta0, dataclasses.replace(ref, method=ik.Method.GUARDED)) == 2
 
 
 def test_remainder_is_ieee_remainder():

@@ -11,6 +11,8 @@ from crosscheck import samples
 from crosscheck.libraries import opw
 from ref_impl import robots as rb
 
+from helpers import beside_the_wrist_locus, dimensionless_sv
+
 CATALOGUE = rb.catalogue()
 NAMES = list(CATALOGUE)
 SIZES = {name: (samples.DEFAULT_N_RANDOM, samples.DEFAULT_N_BASE) if name == "irb1400" else (1000, 4) for name in NAMES}
@@ -83,6 +85,20 @@ def test_crosscheck_ik_truth_joint_bound_has_a_twin(rng):
         moved = q.copy()
         moved[:, j] += 2 * atol
         assert np.all(it.nearest_branch(robot, moved, T6).distance > atol), j
+
+
+@pytest.mark.parametrize("factor, first_order", [(3.0, False), (1 / 3, True)])
+def test_crosscheck_ik_truth_first_order_claim_is_decided_at_its_fraction(factor, first_order):
+    """FIRST_ORDER_FRACTION's twin: the joint bound is claimed where β ≤ 10⁻³·σ² (β = IK_BACKWARD_REL,
+    σ the dimensionless σ_min; 10⁻³ transcribed).  Beside the wrist locus with β = 3·10⁻³·σ² the claim
+    is withheld, with β = 10⁻³·σ²/3 it is made; a fraction widened past 3× claims the first."""
+    robot = ri.IRB1400
+    beta, fraction = it.IK_BACKWARD_REL, 1e-3
+    q = beside_the_wrist_locus(robot, [0.3, 0.2, -0.4, 0.5, 0.5, 0.1], lambda sv: -sv[-1],
+                               -math.sqrt(beta / (factor * fraction)))
+    atol, claimed = it.ik_joint_atol(robot, q)
+    assert bool(claimed) is first_order
+    assert atol == pytest.approx(beta / dimensionless_sv(robot, q)[-1] + ri.tolerances.root_atol_rad(), rel=1e-12)
 
 
 def test_crosscheck_ik_truth_nearest_branch_wraps_angles_and_labels(rng):

@@ -19,6 +19,11 @@ from crosscheck import libraries as lib
 from crosscheck import samples as smp
 from ref_impl.tolerances import RANK_RTOL, SV_REL, det_rounding_bound, jacobian_det_atol, sv_product_atol
 
+#: SLOPE_FIT_MAX_EPS as crosscheck.tolerances derives it (a factor's curvature ≤ 10²·ε stays ≤ 1 %
+#: up to ε = 10⁻⁴), transcribed: the recomputed slopes below fit over this range, so that a widened
+#: fit range in compare changes its slopes and fails the equality.
+SLOPE_FIT_DERIVED = 1e-4
+
 
 def _record(**kw) -> compare.Record:
     base = dict(robot="r", library="lib", path="p", sample_set="random", n=1, fk_pos_max_mm=0.0, fk_rot_max=0.0,
@@ -188,8 +193,8 @@ def test_near_singular_statistics_recomputed(pin_sets, name):
     d41 = jacobian_det_atol(robot, ri.singular_factors(robot, s.q))
     det_lu = np.linalg.det(J)
     lu_atol = det_rounding_bound(J, p.jac_atol) + d41
-    fit = (s.eps != 0) & (np.abs(s.eps) <= compare.SLOPE_FIT_MAX_EPS)
-    near_mask = np.abs(s.eps) <= compare.SLOPE_FIT_MAX_EPS
+    fit = (s.eps != 0) & (np.abs(s.eps) <= SLOPE_FIT_DERIVED)
+    near_mask = np.abs(s.eps) <= SLOPE_FIT_DERIVED
     resolved = np.abs(det_lu) >= compare.RESOLVED * lu_atol
     slope41, slope_lib = _slope_fit(s, det41, fit), _slope_fit(s, det_lu, fit & resolved)
     Jd = ri.dimensionless_jacobian(robot, J)

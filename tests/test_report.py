@@ -92,3 +92,25 @@ def test_report_only_rejects_an_unknown_name(capsys):
 def test_make_rejects_an_unknown_report(tmp_path):
     with pytest.raises(ValueError, match="unknown report"):
         report.make("nope", tmp_path)
+
+
+@pytest.mark.parametrize("factor, far", [(3.0, 1), (0.5, 0)])
+def test_ik_truth_counts_a_solution_far_from_every_branch_at_twice_the_guard_step(factor, far):
+    """near_branch_rad's twin: a via-point whose θ'6 lies 3× the derived 2·Δθ'min (transcribed: the
+    guards move θ'3 and θ'5 by ≤ Δθ'min each) from the analytic branch of its own pose is counted
+    far, one at half of it is not; a bound widened past 3× would count neither."""
+    from types import SimpleNamespace
+    import numpy as np
+    pytest.importorskip("py_opw_kinematics")
+    robot = ri.IRB1400
+    q = np.array([[0.3, 0.2, -0.4, 0.5, 0.7, 0.1]] * 2)
+    poses = ri.forward_kinematics(robot, q)
+    theta = q.copy()
+    theta[1, 5] += factor * 2 * ri.minimal_increment()
+    record = SimpleNamespace(scenario="s", method="guarded", trajectory=SimpleNamespace(theta=theta),
+                             max_gripper_error_mm=0.0)
+    result = SimpleNamespace(records=[record], robot=robot,
+                             scenario=lambda name: SimpleNamespace(theta_start=q[0], poses=poses))
+    (row,) = report._truth_rows(result)
+    assert (row.solved, row.far, row.label_changes) == (2, far, 0)
+    assert row.max_distance_rad == pytest.approx(factor * 2 * ri.minimal_increment(), rel=1e-6)

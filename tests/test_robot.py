@@ -8,6 +8,13 @@ import ref_impl as ri
 from ref_impl.kinematics import axis_angle_matrix
 from ref_impl.tolerances import LIMIT_BOUND_RAD, REACH_MAX_MM, REACH_MIN_MM, RIGID_ATOL
 
+#: The bounds' derivations, transcribed (not read from ref_impl.tolerances), so that widening a
+#: constant there fails the refusals below: joint angles within ±4π (a vendor's ±2.5π plus an
+#: offset ≤ π stays inside), the reach within [10⁻⁵⁰, 10⁵⁰] mm (products of ≤ 6 lengths in
+#: float64's normal range).
+LIMIT_DERIVED_RAD = 4 * math.pi
+REACH_DERIVED_MM = (1e-50, 1e50)
+
 
 def test_irb1400_parameters_are_the_papers():
     r = ri.IRB1400
@@ -91,7 +98,7 @@ def _scaled_rotation(factor):
 
 @pytest.mark.parametrize("field, value, exc, text", [
     ("limits", ((-170, 170),) * 6, ValueError, "were they given in degrees"),
-    ("limits", ((0.0, LIMIT_BOUND_RAD * 1.01),) * 6, ValueError, "limits: 12.692 at index (0, 1) is beyond ±4π"),
+    ("limits", ((0.0, LIMIT_DERIVED_RAD * 1.01),) * 6, ValueError, "limits: 12.692 at index (0, 1) is beyond ±4π"),
     ("limits", "abc", TypeError, "limits must be a real array"),
     ("joint_offsets", (0, 90, 0, 0, 0, 0), ValueError, "joint_offsets: 90 at index (1,) is beyond ±4π"),
     ("joint_offsets", (0, 0, 0), ValueError, "joint_offsets must have shape (6,)"),
@@ -119,18 +126,25 @@ def test_robot_refuses_an_arm_of_no_extent():
     with pytest.raises(ValueError, match="all zero .reach 0 mm."):
         ri.Robot(l1=0, l2=0, l3=0, lambda1=0, lambda4=0, lambda6=0)
     assert ri.Robot(l1=0, l2=0, l3=0, lambda1=1e-3, lambda4=0, lambda6=0).reach_mm == 1e-3
-    assert ri.Robot(**dict(PAPER, l2=REACH_MAX_MM / 2)).reach_mm <= REACH_MAX_MM
+    lo, hi = REACH_DERIVED_MM
+    assert (REACH_MIN_MM, REACH_MAX_MM) == REACH_DERIVED_MM
+    assert ri.Robot(**dict(PAPER, l2=hi / 2)).reach_mm <= hi
     tiny = dict(l1=0, l2=0, l3=0, lambda4=0, lambda6=0)
-    assert ri.Robot(**tiny, lambda1=REACH_MIN_MM).reach_mm == REACH_MIN_MM
-    for kwargs in (dict(PAPER, l2=2 * REACH_MAX_MM), dict(tiny, lambda1=REACH_MIN_MM / 2)):
+    assert ri.Robot(**tiny, lambda1=lo).reach_mm == lo
+    for kwargs in (dict(PAPER, l2=2 * hi), dict(tiny, lambda1=lo / 2)):
         with pytest.raises(ValueError, match="must sum to a reach"):
             ri.Robot(**kwargs)
 
 
 def test_limits_up_to_the_bound_are_accepted_in_rad():
-    robot = ri.Robot(**PAPER, limits=((-LIMIT_BOUND_RAD, LIMIT_BOUND_RAD),) * 6,
-                     joint_offsets=(0, math.pi, -math.pi, 0, 0, LIMIT_BOUND_RAD))
-    assert robot.limits_array.max() == LIMIT_BOUND_RAD
+    assert LIMIT_BOUND_RAD == LIMIT_DERIVED_RAD
+    robot = ri.Robot(**PAPER, limits=((-LIMIT_DERIVED_RAD, LIMIT_DERIVED_RAD),) * 6,
+                     joint_offsets=(0, math.pi, -math.pi, 0, 0, LIMIT_DERIVED_RAD))
+    assert robot.limits_array.max() == LIMIT_DERIVED_RAD
+    # the widest vendor range, a continuous axis 6 of ±450° shifted by an offset of π, is accepted
+    vendor = ri.Robot(**PAPER, limits=((-1, 1),) * 5 + ((-2.5 * math.pi + math.pi, 2.5 * math.pi + math.pi),),
+                      joint_offsets=(0, 0, 0, 0, 0, math.pi))
+    assert vendor.limits_array[5, 1] == 3.5 * math.pi
 
 
 def test_rigid_tolerance_accepts_computed_rotations_and_refuses_a_small_multiple():
