@@ -58,9 +58,10 @@ N_BASE = 2
 #: Configurations (the first of the pose samples) at which each library's body Jacobian of the file is
 #: compared: the autodiff Jacobians cost ~100× an FK, so a fixed subset keeps a verify proportionate.
 FLANGE_JACOBIAN_N = 200
-#: ‖Rot(u, q) − Rot(u′, q)‖₂ ≤ 5·|u − u′| for every q (|sin q| + 2(1 − cos q) ≤ 5): how far a joint axis
-#: tilted by η moves everything beyond it, per unit of reach.
-TILT_GAIN = 5.0
+#: How far a joint axis tilted by η moves everything beyond it, per unit of reach: Rot(u, q) − Rot(u′, q)
+#: = sin q·[u − u′]× + (1 − cos q)(uuᵀ − u′u′ᵀ) has 2-norm ≤ 2·|u − u′| to first order in η (the sup,
+#: at q = π: 2·sin∠(u, u′); measured in tests/test_verify.py); ×1.25 for the second-order terms.
+TILT_GAIN = 2.5
 #: Issue 14's acceptance figure for the pose reproduction of an in-family file [mm]; the check itself
 #: uses the derived bound `pose_bounds`, which is far smaller for files written with exact right angles.
 POSE_TARGET_MM = 1e-6

@@ -30,7 +30,7 @@ bound as its comment derives it, transcribed, so that loosening the constant fai
 | SLOPE_BAND, RESOLVED, float32_origin_bounds (FK, ⁶J₆) | crosscheck.tolerances | CASES here | before |
 | Printed.half_unit (Section 4 agreement and bounds) | crosscheck.paper | test_section4_*_twin here | before |
 | FACTOR_MARGIN | crosscheck.samples | tests/test_samples.py::test_margin_twin_* | before |
-| LIMIT_BOUND_RAD, REACH_MIN_MM, REACH_MAX_MM | ref_impl.tolerances | tests/test_robot.py (relative to the constant) | before |
+| LIMIT_BOUND_RAD, REACH_MIN_MM, REACH_MAX_MM | ref_impl.tolerances | tests/test_robot.py (derived: 4π and [10⁻⁵⁰, 10⁵⁰] transcribed; 1.01× refused, the bound and the widest vendor range accepted) | now |
 | RIGID_ATOL | ref_impl.tolerances | tests/test_robot.py (relative); tests/test_mutants_kinematics.py (derived, 0.5 / 4) | now |
 | GEOMETRY_ATOL, GEOMETRY_ATOL_RAD | ref_impl.robots | tests/test_robots.py (relative); tests/test_mutants_robots.py::test_geometry_bounds_twin (derived, 0.5 / 3) | now |
 | PARALLEL_RAD (a branch, not a verdict) | ref_impl.robots | tests/test_mutants_robots.py (0.5 / 4) | now |
@@ -42,12 +42,15 @@ bound as its comment derives it, transcribed, so that loosening the constant fai
 | vendor_flange_bounds | crosscheck.tolerances | test_vendor_flange_bounds_twin here (through report._vendor_errors) | now |
 | ROTATION_LOG_NEAR_PI_COS (a branch switch) | ref_impl.tolerances | accuracy on both sides: tests/test_mutants_ik.py (rotation log at π − 0.05, π − 10⁻⁶; pose error, LIN, CIRC at 3.1 rad) | — |
 | ik_solution_atol, pose_error_atol | ref_impl.tolerances (accel) | tests/test_accel_ik.py::test_the_equality_check_refuses_a_solution_off_by_a_few_times_its_bound (θ' moved by 4× the bound) | now |
-| JACOBI_ORTHO_RTOL, ILL_CONDITIONED_COND | ref_impl.tolerances (accel) | none: used as bounds in tests/test_accel_ik.py, no failing twin | — |
+| JACOBI_ORTHO_RTOL | ref_impl.tolerances (accel) | tests/test_accel_ik.py::test_jacobi_orthogonality_is_decided_at_the_derived_threshold (derived, 3 / 0.5; the kernels recompile when a compiled-in source changes: tests/test_accel.py) | now |
+| ILL_CONDITIONED_COND | ref_impl.tolerances (accel) | tests/test_accel_ik.py::test_rounding_decides_a_plain_solve_from_the_derived_condition_number (derived, 3 / ⅓) | now |
 | conditioning_bound | crosscheck.tolerances | test_conditioning_bound_twin here (AccuracyResult.failures) | now |
-| near_branch_rad (a report statistic), SLOPE_FIT_MAX_EPS (a fit range) | crosscheck | none | — |
+| near_branch_rad (a report statistic) | crosscheck.tolerances | tests/test_report.py::test_ik_truth_counts_a_solution_far_from_every_branch_at_twice_the_guard_step (derived, 3 / 0.5) | now |
+| SLOPE_FIT_MAX_EPS (a fit range) | crosscheck.tolerances | tests/test_mutants_compare.py::test_near_singular_statistics_recomputed (the fit range transcribed: compare's slopes equal bit for bit) | now |
 | IK_BACKWARD_REL (ik_joint_atol) | crosscheck.ik_truth | tests/test_ik_truth.py::test_crosscheck_ik_truth_joint_bound_has_a_twin (2·atol, relative to the constant) | before |
-| FIRST_ORDER_FRACTION (where ik_joint_atol is claimed) | crosscheck.ik_truth | none | — |
-| TILT_GAIN (pose_bounds), POSE_TARGET_MM (a printed target) | crosscheck.verify | partial: tests/test_verify.py moves λ₄ by GEOMETRY_ATOL, far beyond the bound | — |
+| FIRST_ORDER_FRACTION (where ik_joint_atol is claimed) | crosscheck.ik_truth | tests/test_ik_truth.py::test_crosscheck_ik_truth_first_order_claim_is_decided_at_its_fraction (transcribed, 3 / ⅓) | now |
+| TILT_GAIN (pose_bounds) | crosscheck.verify | tests/test_verify.py::test_the_tilt_gain_bounds_the_measured_sup_and_is_not_looser (measured sup 2; the gain, 5 before, is now 2.5) | now |
+| POSE_TARGET_MM (a printed target, not a verdict) | crosscheck.verify | tests/test_verify.py (the in-family files reproduce within it) | — |
 """
 from __future__ import annotations
 

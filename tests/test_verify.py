@@ -17,6 +17,7 @@ import rtbdata
 from crosscheck import arms, urdf as ur, verify as vf
 from crosscheck.libraries import pinocchio as pa
 from crosscheck.tolerances import float64_bounds
+import ref_impl as ri
 from ref_impl import robots as rb
 from ref_impl.tolerances import CHAIN_REL, FK_ROT_ATOL, fk_atol_mm, jacobian_atol, root_atol_rad
 
@@ -103,6 +104,26 @@ def test_crosscheck_rtb_xacro_in_family_reproduces_the_tip_pose_in_pinocchio(nam
     ja = jacobian_atol(robot)
     atol = 3 * ja + 2 * ja[3:4] * np.linalg.norm(np.asarray(robot.tool)[:3, 3])
     assert np.all(np.abs(J - rb.vendor_flange_jacobian(robot, q[:100])) <= atol)
+
+
+def test_the_tilt_gain_bounds_the_measured_sup_and_is_not_looser():
+    """TILT_GAIN's twin: ‖Rot(u, q) − Rot(u′, q)‖₂ / |u − u′| measured over tilts η = 10⁻⁶ of random unit
+    axes and a grid of q has the derived first-order sup 2 (at q = π, transcribed): the gain covers it,
+    and a gain widened past 1.25× of it (the second-order margin) is looser than its derivation."""
+    rng = np.random.default_rng(SEED)
+    u = rng.normal(size=(400, 3))
+    u /= np.linalg.norm(u, axis=1, keepdims=True)
+    v = u + 1e-6 * rng.normal(size=u.shape)
+    v /= np.linalg.norm(v, axis=1, keepdims=True)
+    eta = np.linalg.norm(u - v, axis=1)
+    measured = 0.0
+    for q in np.linspace(-math.pi, math.pi, 721):
+        Ru = ri.axis_angle_matrix(u, q)[..., :3, :3]
+        Rv = ri.axis_angle_matrix(v, q)[..., :3, :3]
+        measured = max(measured, float((np.linalg.norm(Ru - Rv, ord=2, axis=(1, 2)) / eta).max()))
+    sup = 2.0
+    assert measured == pytest.approx(sup, rel=1e-6)
+    assert measured <= vf.TILT_GAIN <= 1.25 * sup
 
 
 def test_the_kr6_xacro_and_its_opw_file_give_the_same_robot(tmp_path):
