@@ -128,6 +128,13 @@ HAND_MUTANTS = (
                "WRIST_DISTANCE_REL ×10"),
     HandMutant("ref_impl/tolerances.py", "RIGID_ATOL = 6 * CHAIN_REL", "RIGID_ATOL = 60 * CHAIN_REL", "RIGID_ATOL ×10"),
     HandMutant("ref_impl/robots.py", "GEOMETRY_ATOL = 1e-3", "GEOMETRY_ATOL = 1e-2", "GEOMETRY_ATOL ×10"),
+    HandMutant("ref_impl/tolerances.py", "LIMIT_BOUND_RAD = 4 * math.pi", "LIMIT_BOUND_RAD = 8 * math.pi",
+               "LIMIT_BOUND_RAD ×2"),
+    HandMutant("ref_impl/tolerances.py", "REACH_MAX_MM = 1e50", "REACH_MAX_MM = 1e51", "REACH_MAX_MM ×10"),
+    HandMutant("ref_impl/tolerances.py", "REACH_MIN_MM = 1e-50", "REACH_MIN_MM = 1e-51", "REACH_MIN_MM ÷10"),
+    HandMutant("crosscheck/tolerances.py", "SLOPE_FIT_MAX_EPS = 1e-4", "SLOPE_FIT_MAX_EPS = 1e-3",
+               "SLOPE_FIT_MAX_EPS ×10 (the slope fit's range)"),
+    HandMutant("crosscheck/verify.py", "TILT_GAIN = 2.5", "TILT_GAIN = 5.0", "TILT_GAIN ×2 (its former value)"),
     HandMutant("ref_impl/robots.py", "GEOMETRY_ATOL_RAD = 1e-6", "GEOMETRY_ATOL_RAD = 1e-5", "GEOMETRY_ATOL_RAD ×10"),
 )
 
