@@ -19,8 +19,8 @@ from .jacobian import jacobian
 from .kinematics import axis_angle_matrix, forward_kinematics, gripper_matrix
 from .robot import Robot, as_joint_array, check_within_limits, real_array, real_scalar
 from .singularities import minimal_increment, singular_theta3_double_star, theta3_star_roots
-from .tolerances import (WRIST_DISTANCE_REL, COLLINEAR_RTOL, IK_TOL_MM, IK_TOL_RAD, POSE_DET_ATOL, POSE_ORTHO_ATOL,
-                         ROTATION_LOG_NEAR_PI_COS, STEP_RTOL, guard_increment_bounds)
+from .tolerances import (WRIST_DISTANCE_REL, COLLINEAR_RTOL, DAMPING_MAX, IK_TOL_MM, IK_TOL_RAD, POSE_DET_ATOL,
+                         POSE_ORTHO_ATOL, ROTATION_LOG_NEAR_PI_COS, STEP_RTOL, guard_increment_bounds)
 
 
 class Method(enum.StrEnum):
@@ -546,6 +546,14 @@ def _check_nonnegative(name: str, value: Any) -> float:
     return value
 
 
+def _check_damping(value: Any) -> float:
+    value = _check_nonnegative("damping", value)
+    if value > DAMPING_MAX:
+        raise ValueError(f"damping must be ≤ {DAMPING_MAX:.3g} (DAMPING_MAX: beyond it λ²I rounds away JJᵀ of the "
+                         f"dimensionless ⁶J₆ and the DLS step vanishes), got {value:g}")
+    return value
+
+
 def _check_sv_rtol(value: Any) -> float:
     value = _real("sv_rtol", value, "1")
     if not 0 < value < 1:
@@ -568,7 +576,7 @@ _OPTION_CHECKS = {
     "max_step": _check_max_step,
     "encoder_counts": _check_encoder_counts,
     "gear_ratio": lambda v: _check_positive("gear_ratio", v),
-    "damping": lambda v: _check_nonnegative("damping", v),
+    "damping": _check_damping,
     "adaptive": lambda v: _check_bool("adaptive", v),
     "manipulability_threshold": lambda v: _check_positive("manipulability_threshold", v),
     "sv_rtol": _check_sv_rtol,

@@ -172,6 +172,11 @@ ROTATION_LOG_NEAR_PI_COS = -0.99
 IK_TOL_MM = 1e-6
 IK_TOL_RAD = 1e-9
 
+#: Largest damping λ of the DLS increment Jᵀ(JJᵀ + λ²I)⁻¹e (J the dimensionless ⁶J₆, entries ≤ √6·2):
+#: beyond λ = EPS^(−1/2) the term λ²I ≥ 1/EPS rounds JJᵀ away entirely (the step becomes Jᵀe/λ², a
+#: gradient step below EPS·|e|), and λ² overflows float64 from √(max float) ≈ 1.3·10¹⁵⁴ on.
+DAMPING_MAX = EPS ** -0.5
+
 #: The coarsest servo resolution that counts as a "minimal increment" Δθ'min of the guards: at
 #: least 2¹⁰ steps over the range of each guarded joint (θ'3, θ'5).  The paper's 4096 counts × 100
 #: resolve 2π in 4·10⁵ steps; with fewer than 2¹⁰ the guard's band |θ' − Θ*| < Δ covers more than

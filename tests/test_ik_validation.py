@@ -340,7 +340,8 @@ def test_fuzz_solve_trajectory(data):
     theta0 = start + np.array(draw(st.lists(st.floats(-0.05, 0.05), min_size=6, max_size=6)))
     theta0 = np.clip(theta0, ROBOT.limits_array[:, 0], ROBOT.limits_array[:, 1])
     poses = np.stack([_good_pose(draw, start) for _ in range(draw(st.integers(1, 4)))])
-    options = {name: draw(GOOD_OPTIONS[name]) for name in draw(st.sets(st.sampled_from(sorted(GOOD_OPTIONS))))}
+    chosen = sorted(draw(st.sets(st.sampled_from(sorted(GOOD_OPTIONS)))))   # a set of str iterates in hash order
+    options = {name: draw(GOOD_OPTIONS[name]) for name in chosen}
     method = draw(st.sampled_from(list(ik.Method) + [m.value for m in ik.Method]))
     robot = ROBOT
     if bad == "robot":

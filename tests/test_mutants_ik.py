@@ -510,6 +510,19 @@ def test_option_bounds_are_inclusive_where_documented_and_exclusive_elsewhere():
         ik.check_options(ROBOT, {"damping": "0.1"})
 
 
+def test_damping_is_bounded_where_its_square_would_round_the_jacobian_away():
+    """DAMPING_MAX's twin, derived EPS^(−1/2) (transcribed): accepted at the bound, refused just above
+    it and at 10³⁰⁰ (whose square overflowed inside the DLS solve before this gate, found by the fuzz
+    test), with the bound named."""
+    bound = EPS ** -0.5
+    assert ik.check_options(ROBOT, {"damping": bound})["damping"] == bound
+    for bad in (np.nextafter(bound, math.inf), 1e300):
+        with pytest.raises(ValueError, match=r"damping must be ≤ 6\.71e\+07 \(DAMPING_MAX"):
+            ik.check_options(ROBOT, {"damping": bad})
+    with pytest.raises(ValueError, match="damping must be"):
+        ik.solve_trajectory(ROBOT, Q0, _pose(Q0)[None], method="dls", damping=1e300)
+
+
 def _gear_ratio_for(delta: float, counts: int = 4096) -> float:
     """A gear ratio whose Δθ'min = 2π/(counts·ratio) is exactly `delta` in float64 (searched ulp by ulp)."""
     g = 2 * math.pi / (counts * delta)

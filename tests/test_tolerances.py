@@ -38,6 +38,7 @@ bound as its comment derives it, transcribed, so that loosening the constant fai
 | POSE_DET_ATOL | ref_impl.tolerances | test_pose_det_atol_* here: one-sided (a loosening cannot be seen: nothing lies between it and a mirror) | now |
 | STEP_RTOL, COLLINEAR_RTOL, IK_TOL_MM, IK_TOL_RAD | ref_impl.tolerances | test_*_twin here | now |
 | WRIST_DISTANCE_REL | ref_impl.tolerances | tests/test_mutants_ik.py::test_wrist_centre_reachability_is_decided_at_its_tolerance (derived, 0.95 / 1.5) | now |
+| DAMPING_MAX (the DLS option's domain) | ref_impl.tolerances | tests/test_mutants_ik.py::test_damping_is_bounded_where_its_square_would_round_the_jacobian_away (derived, the bound and one ulp above) | now |
 | guard_increment_bounds (GUARD_RESOLUTION_STEPS), MAX_ITER_LIMIT | ref_impl | tests/test_mutants_ik.py (both ends inclusive, one step beyond refused) | now |
 | vendor_flange_bounds | crosscheck.tolerances | test_vendor_flange_bounds_twin here (through report._vendor_errors) | now |
 | ROTATION_LOG_NEAR_PI_COS (a branch switch) | ref_impl.tolerances | accuracy on both sides: tests/test_mutants_ik.py (rotation log at π − 0.05, π − 10⁻⁶; pose error, LIN, CIRC at 3.1 rad) | — |
