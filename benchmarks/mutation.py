@@ -135,6 +135,7 @@ HAND_MUTANTS = (
     HandMutant("crosscheck/tolerances.py", "SLOPE_FIT_MAX_EPS = 1e-4", "SLOPE_FIT_MAX_EPS = 1e-3",
                "SLOPE_FIT_MAX_EPS ×10 (the slope fit's range)"),
     HandMutant("crosscheck/verify.py", "TILT_GAIN = 2.5", "TILT_GAIN = 5.0", "TILT_GAIN ×2 (its former value)"),
+    HandMutant("ref_impl/tolerances.py", "DAMPING_MAX = EPS ** -0.5", "DAMPING_MAX = 10 * EPS ** -0.5", "DAMPING_MAX ×10"),
     HandMutant("ref_impl/robots.py", "GEOMETRY_ATOL_RAD = 1e-6", "GEOMETRY_ATOL_RAD = 1e-5", "GEOMETRY_ATOL_RAD ×10"),
 )
 

@@ -172,9 +172,10 @@ ROTATION_LOG_NEAR_PI_COS = -0.99
 IK_TOL_MM = 1e-6
 IK_TOL_RAD = 1e-9
 
-#: Largest damping λ of the DLS increment Jᵀ(JJᵀ + λ²I)⁻¹e (J the dimensionless ⁶J₆, entries ≤ √6·2):
-#: beyond λ = EPS^(−1/2) the term λ²I ≥ 1/EPS rounds JJᵀ away entirely (the step becomes Jᵀe/λ², a
-#: gradient step below EPS·|e|), and λ² overflows float64 from √(max float) ≈ 1.3·10¹⁵⁴ on.
+#: Largest damping λ of the DLS increment Jᵀ(JJᵀ + λ²I)⁻¹e (J the dimensionless ⁶J₆: rows of norm
+#: ≤ √6, so JJᵀ's entries are ≤ 6): beyond λ = EPS^(−1/2), λ² ≥ 1/EPS and JJᵀ is within a few ulps
+#: of λ²I, so the step is Jᵀe/λ² ≤ 6·EPS·|e| and no iteration converges; from √(max float) ≈ 1.3·10¹⁵⁴
+#: on, λ² overflows.
 DAMPING_MAX = EPS ** -0.5
 
 #: The coarsest servo resolution that counts as a "minimal increment" Δθ'min of the guards: at
