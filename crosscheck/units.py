@@ -18,6 +18,13 @@ def pose_to_mm(T_m: np.ndarray) -> np.ndarray:
     return T
 
 
+def pose_to_metres(T_mm) -> np.ndarray:
+    """Homogeneous matrices (..., 4, 4) with translations in mm → m (a new array)."""
+    T = np.array(T_mm, dtype=np.float64)
+    T[..., :3, 3] /= MM_PER_M
+    return T
+
+
 def twist_jacobian_to_mm(J_m: np.ndarray) -> np.ndarray:
     """Jacobians (..., 6, n) with rows [v (m/rad); ω] → [v (mm/rad); ω], the rows of ⁶J₆."""
     J = np.array(J_m, dtype=np.float64)

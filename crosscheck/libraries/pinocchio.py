@@ -15,7 +15,7 @@ import pinocchio as pin
 import ref_impl as ri
 
 from ..tolerances import Bounds, float64_bounds
-from ..units import metres, pose_to_mm, twist_jacobian_to_mm
+from ..units import metres, pose_to_metres, pose_to_mm, twist_jacobian_to_mm
 from ..urdf import END_FRAME, SerialChain, urdf_from_robot
 from . import Adapter, Capability, PathIK, PathIKStep, Provider, path_inputs, path_tolerances
 
@@ -150,8 +150,7 @@ def clik(m: Model, q0: np.ndarray, T6_mm: np.ndarray, eps: float = CLIK_EPS, it_
     iMd = oMf⁻¹·oMdes, err = log6(iMd) (m, rad), J = −Jlog6(iMd⁻¹)·J_LOCAL,
     v = −Jᵀ(JJᵀ + damp·I)⁻¹ err, q ← integrate(q, v·DT); success when ‖err‖ < eps.  The error and
     the Jacobian are in frame 6, as the example's are in the joint frame."""
-    Tm = np.array(T6_mm, dtype=np.float64)
-    Tm[:3, 3] = metres(Tm[:3, 3])
+    Tm = pose_to_metres(T6_mm)
     oMdes = pin.SE3(Tm[:3, :3], Tm[:3, 3])
     q = np.array(q0, dtype=np.float64)
     eye = np.eye(6)

@@ -22,7 +22,7 @@ import torch
 import ref_impl as ri
 
 from ..tolerances import Bounds, float32_origin_bounds, float64_bounds
-from ..units import metres, pose_to_mm, twist_jacobian_to_mm
+from ..units import metres, pose_to_metres, pose_to_mm, twist_jacobian_to_mm
 from ..urdf import END_FRAME, SerialChain, parse_serial_chain, urdf_from_robot
 from . import Adapter, Capability, PathIK, PathIKStep, Provider, path_inputs, path_tolerances
 
@@ -56,9 +56,7 @@ def chain_from_urdf(urdf_text: str, end_link: str = END_FRAME, path: str = "urdf
 
 
 def _transform(T_mm: np.ndarray) -> pk.Transform3d:
-    M = np.array(T_mm, dtype=np.float64)
-    M[:3, 3] = metres(M[:3, 3])
-    return pk.Transform3d(matrix=torch.tensor(M, dtype=DTYPE).unsqueeze(0), dtype=DTYPE)
+    return pk.Transform3d(matrix=torch.tensor(pose_to_metres(T_mm), dtype=DTYPE).unsqueeze(0), dtype=DTYPE)
 
 
 def chain_from_placements(placements: np.ndarray, axes: np.ndarray, tip: np.ndarray, end_link: str = END_FRAME,
@@ -228,8 +226,7 @@ def path_ik(robot: ri.Robot, tol_mm: float, tol_rad: float) -> list[PathIK]:
 
     def solve(theta_prev, T6) -> PathIKStep:
         theta, T = path_inputs(theta_prev, T6)
-        M = T.copy()
-        M[:, :3, 3] = metres(M[:, :3, 3])
+        M = pose_to_metres(T)
         with torch.no_grad(), _threads():
             q0 = torch.as_tensor(theta, dtype=DTYPE)
             solver = pk.PseudoInverseIK(c.chain, retry_configs=q0[:1].clone(), pos_tolerance=pos_tol,

@@ -30,7 +30,7 @@ import ref_impl as ri
 from ref_impl.robot import as_joint_array, require_robot
 
 from ..tolerances import Bounds, float64_bounds
-from ..units import MM_PER_M, metres, pose_to_mm, twist_jacobian_to_mm
+from ..units import MM_PER_M, metres, pose_to_metres, pose_to_mm, twist_jacobian_to_mm
 from . import Adapter, Capability, PathIK, PathIKStep, Provider, path_inputs, path_tolerances
 
 LIBRARY_NAME = "rtb"
@@ -174,8 +174,7 @@ def path_ik(robot: ri.Robot, tol_mm: float, tol_rad: float) -> list[PathIK]:
     for method, k in LM_GAINS.items():
         def solve(theta_prev, T6, method=method, k=k) -> PathIKStep:
             theta, T = path_inputs(theta_prev, T6)
-            M = T.copy()
-            M[:, :3, 3] = metres(M[:, :3, 3])
+            M = pose_to_metres(T)
             q, ok, it = [], [], []
             for q0, Tk in zip(theta, M):
                 sol = ets.ikine_LM(Tk, q0=q0, ilimit=LM_ILIMIT, slimit=LM_SLIMIT, tol=tol_E, seed=LM_SEED,
