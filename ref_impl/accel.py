@@ -19,7 +19,9 @@ import numpy as np
 from . import ik
 from .jacobian import closed_form_entries
 from .robot import N_JOINTS, Robot, as_joint_array, check_within_limits, require_robot
-from .singularities import _PI_A, _PI_B, _PI_HI, _PI_LO, _decimal_to_dd, _elbow_zeros_decimal, _forearm_radius, theta3_star_roots
+from .singularities import (_PI_A, _PI_B, _PI_HI, _PI_LO, _decimal_to_dd, _elbow_zeros_decimal, _forearm_radius,
+                            theta3_star_roots)
+from .singularities import _two_sum as _two_sum_numpy
 from .tolerances import (WRIST_DISTANCE_REL, EPS, JACOBI_ORTHO_RTOL, POSE_DET_ATOL, POSE_ORTHO_ATOL, ROTATION_LOG_NEAR_PI_COS,
                          factor_atol_mm)
 
@@ -131,12 +133,8 @@ def _jacobian_kernel(q, l1, l2, l3, lam4, lam6, J):
         _jacobian_at(q[i], l1, l2, l3, lam4, lam6, J[i])
 
 
-@_njit()
-def _two_sum(a, b):
-    """(s, e): s = fl(a + b) and s + e = a + b exactly (Knuth's TwoSum, as `singularities._two_sum`)."""
-    s = a + b
-    bb = s - a
-    return s, (a - (s - bb)) + (b - bb)
+#: Knuth's TwoSum, compiled from the NumPy source (`singularities._two_sum`).
+_two_sum = _njit()(_two_sum_numpy)
 
 
 @_njit()
