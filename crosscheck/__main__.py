@@ -71,7 +71,7 @@ def _cmd_report(args) -> int:
     result = section4.build_section4()
     print(report.main_table(result), end="")
     start = time.perf_counter()
-    written = report.write_reports(args.out, only=tuple(args.only) or None)
+    written = report.write_reports(args.out, only=tuple(args.only) or None, jobs=args.jobs)
     for rep in written:
         print(f"wrote {args.out}/{rep.name}: {rep.verdict}")
     if args.update_readme is not None:
@@ -163,6 +163,8 @@ def build_parser() -> argparse.ArgumentParser:
                      help="regenerate only this report (repeatable; the index is left as it is): %(choices)s")
     rep.add_argument("--update-readme", nargs="?", type=Path, const=Path("README.md"), default=None, metavar="PATH",
                      help="also refresh the verify example in this README (default path: ./README.md)")
+    rep.add_argument("--jobs", type=verify_cmd.int_option("--jobs", 1, None), default=None, metavar="N",
+                     help="worker processes that build the reports (default: one per core; 1: this process alone)")
     cc = sub.add_parser("crosscheck", help="compare ref_impl's Jacobians with every installed library")
     cc.add_argument("--robot", choices=sorted(ROBOTS), default="irb1400")
     cc.add_argument("--n", type=verify_cmd.int_option("--n", 1, MAX_N), default=None,

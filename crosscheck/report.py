@@ -4,13 +4,19 @@ domain module and rendered by its module of `crosscheck.render`.  Never edit the
 `make(name, out_dir)` builds and renders one into a `Report` (its file, markdown, one-line verdict and
 the suite's failed checks); `write_reports` writes them.  Claims of the paper that do not hold are
 findings in the reports, not failures of the suite.
+
+`build(names, jobs)` builds the typed results in `jobs` worker processes: each report is a task, and a
+report made of independent parts (the public corpus, a robot each) is a task per part, joined in the
+parent; the longest tasks start first.  Each task's result is the one a single process computes: a
+report's randomness is seeded by the report itself, never by the order of the tasks.
 """
 from __future__ import annotations
 
 import dataclasses
+import os
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
+from typing import Any, Callable, Sequence
 
 import ref_impl as ri
 
@@ -58,6 +64,21 @@ def _build_public_robots():
     return corpus.build_public_robots()
 
 
+def _corpus_parts() -> Sequence:
+    from .verify import corpus
+    return corpus.load_manifest()
+
+
+def _corpus_part(entry):
+    from .verify import corpus
+    return corpus.verify_entry(entry)
+
+
+def _corpus_join(rows):
+    from .verify import corpus
+    return corpus.public_robots(corpus.CORPUS, rows)
+
+
 def _renderer(module: str) -> Callable[[object, Path], Report]:
     """`crosscheck.render.<module>.report`, imported when the report is written."""
     def write(result, out_dir: Path) -> Report:
@@ -67,25 +88,91 @@ def _renderer(module: str) -> Callable[[object, Path], Report]:
 
 
 @dataclass(frozen=True)
+class Parts:
+    """A report whose result is made of independent parts: `parts()` lists them, `build(part)` builds
+    one (in any process), `join(results)` makes the report's result of them, in the order listed."""
+
+    parts: Callable[[], Sequence]
+    build: Callable[[Any], object]
+    join: Callable[[list], object]
+
+
+@dataclass(frozen=True)
 class Maker:
-    """How one report is made: `build()` → its typed result, `write(result, out_dir)` → Report."""
+    """How one report is made: `build()` → its typed result, `write(result, out_dir)` → Report.
+    seconds: its build time on one core (measured by `bash .ci/run main`), only to start the longest
+    builds first; parts: how to build it in parallel parts (`Parts`), if it can be."""
 
     build: Callable[[], object]
     write: Callable[[object, Path], Report]
+    seconds: float = 1.0
+    parts: Parts | None = None
 
 
 #: The reports in order: name (for `--only`) → Maker.
 REPORTS: dict[str, Maker] = {
-    "paper_reproduction": Maker(section4.build_section4, _renderer("paper_reproduction")),
-    "proofs": Maker(_build_proofs, _renderer("proofs")),
-    "crosscheck": Maker(_build_crosscheck, _renderer("crosscheck")),
-    "accuracy": Maker(_build_accuracy, _renderer("accuracy")),
-    "singularities": Maker(_build_singularities, _renderer("singularities")),
-    "ik": Maker(_build_ik, _renderer("ik")),
-    "ik_peers": Maker(_build_ik_peers, _renderer("ik_peers")),
-    "robots": Maker(_build_robots, _renderer("robots")),
-    "public_robots": Maker(_build_public_robots, _renderer("public_robots")),
+    "paper_reproduction": Maker(section4.build_section4, _renderer("paper_reproduction"), 4.5),
+    "proofs": Maker(_build_proofs, _renderer("proofs"), 6.9),
+    "crosscheck": Maker(_build_crosscheck, _renderer("crosscheck"), 38.0),
+    "accuracy": Maker(_build_accuracy, _renderer("accuracy"), 0.9),
+    "singularities": Maker(_build_singularities, _renderer("singularities"), 1.4),
+    "ik": Maker(_build_ik, _renderer("ik"), 6.1),
+    "ik_peers": Maker(_build_ik_peers, _renderer("ik_peers"), 49.0),
+    "robots": Maker(_build_robots, _renderer("robots"), 13.5),
+    "public_robots": Maker(_build_public_robots, _renderer("public_robots"), 174.0,
+                           Parts(_corpus_parts, _corpus_part, _corpus_join)),
 }
+
+
+def default_jobs() -> int:
+    """Worker processes of `build`: one per core this process may run on."""
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+
+
+def _task(name: str, part) -> object:
+    """One task of `build` (a worker process runs it): the report `name`, or one part of it."""
+    maker = REPORTS[name]
+    return maker.build() if part is None else maker.parts.build(part)
+
+
+def build(names: Sequence[str] | None = None, jobs: int | None = None) -> dict[str, object]:
+    """The typed results of the named reports (default: all), by name, in REPORTS's order, built in
+    `jobs` worker processes (default `default_jobs()`; 1, or a single task: in this process, one after
+    the other).
+    A task that raises stops the build with its exception."""
+    names = list(REPORTS) if names is None else list(names)
+    unknown = [n for n in names if n not in REPORTS]
+    if unknown:
+        raise ValueError(f"unknown reports {unknown}; reports: {', '.join(REPORTS)}")
+    jobs = default_jobs() if jobs is None else jobs
+    if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
+        raise ValueError(f"jobs must be an int ≥ 1, got {jobs!r}")
+    from . import progress
+    parts = {n: list(REPORTS[n].parts.parts()) for n in names if jobs > 1 and REPORTS[n].parts is not None}
+    whole = sorted((n for n in names if n not in parts), key=lambda n: -REPORTS[n].seconds)
+    tasks = [(n, None, None) for n in whole] + [(n, i, p) for n in parts for i, p in enumerate(parts[n])]
+    jobs = min(jobs, len(tasks))
+    if jobs <= 1:                               # one task, or one process: here, in REPORTS's order
+        return {name: REPORTS[name].build() for name in names}
+    import concurrent.futures as cf
+    import multiprocessing
+    done: dict = {}
+    with progress.step(f"build {len(names)} reports in {jobs} processes", total=len(tasks), unit="task") as step, \
+            cf.ProcessPoolExecutor(jobs, mp_context=multiprocessing.get_context("spawn")) as pool:
+        futures = {pool.submit(_task, n, p): (n, i) for n, i, p in tasks}
+        try:
+            for f in cf.as_completed(futures):
+                done[futures[f]] = f.result()
+                step.advance()
+        except BaseException:
+            for f in futures:
+                f.cancel()
+            raise
+        step.verdict = f"{len(tasks)} tasks"
+    results = {n: done[(n, None)] for n in whole}
+    for n in parts:
+        results[n] = REPORTS[n].parts.join([done[(n, i)] for i in range(len(parts[n]))])
+    return {n: results[n] for n in names}
 
 
 def make(name: str, out_dir: Path, result=None) -> Report:
@@ -102,18 +189,24 @@ def write_index(out_dir: Path, reports: list[Report]) -> None:
     (out_dir / "README.md").write_text(index, encoding="utf-8")
 
 
-def write_reports(out_dir: Path, only: tuple[str, ...] | None = None, built: dict | None = None) -> list[Report]:
+def write_reports(out_dir: Path, only: tuple[str, ...] | None = None, built: dict | None = None,
+                  jobs: int | None = 1) -> list[Report]:
     """Write every report (or those named in `only`) into out_dir and, for a full run, the index;
-    return the Reports.  built: typed results already built, by report name (the tests share them).
-    Each report is a `progress.step` (a bar on a terminal, a line per report elsewhere)."""
+    return the Reports.  built: typed results already built, by report name (the tests share them);
+    the others are built in `jobs` processes (`build`; None: one per core).  Each report is a `progress.step` (a bar on a
+    terminal, a line per report elsewhere)."""
     from . import progress
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     names = list(REPORTS) if only is None else list(only)
+    built = dict(built or {})
+    missing = [n for n in names if n not in built]
+    if jobs != 1 and missing:
+        built.update(build(missing, jobs))
     written = []
     for i, name in enumerate(names, start=1):
         with progress.step(f"[{i}/{len(names)}] {name}") as step:
-            rep = make(name, out_dir, (built or {}).get(name))
+            rep = make(name, out_dir, built.get(name))
             step.verdict = rep.verdict + (f" ({len(rep.failures)} FAILED)" if rep.failures else "")
         (out_dir / rep.name).write_text(rep.text, encoding="utf-8")
         written.append(rep)

@@ -40,13 +40,17 @@ class Built:
 
     def __getitem__(self, name: str):
         from crosscheck import report
-        if name not in self._cache:
-            self._cache[name] = report.REPORTS[name].build()
+        if name not in self._cache:              # a report of parts (the corpus) on every core
+            jobs = report.default_jobs() if report.REPORTS[name].parts is not None else 1
+            self._cache.update(report.build([name], jobs=jobs))
         return self._cache[name]
 
     def all(self) -> dict:
         from crosscheck import report
-        return {name: self[name] for name in report.REPORTS}
+        missing = [name for name in report.REPORTS if name not in self._cache]
+        if missing:
+            self._cache.update(report.build(missing))
+        return {name: self._cache[name] for name in report.REPORTS}
 
 
 @pytest.fixture(scope="session")

@@ -107,6 +107,36 @@ def test_make_rejects_an_unknown_report(tmp_path):
         report.make("nope", tmp_path)
 
 
+def test_a_build_in_worker_processes_gives_the_bytes_of_a_build_in_this_one(tmp_path):
+    names = ["paper_reproduction", "singularities"]
+    here, there = report.build(names, jobs=1), report.build(names, jobs=2)
+    assert list(here) == list(there) == names
+    for name in names:
+        a, b = report.make(name, tmp_path / "here", here[name]), report.make(name, tmp_path / "there", there[name])
+        assert a.text == b.text and a.verdict == b.verdict
+    figures = sorted(p.name for p in (tmp_path / "here" / "figures").iterdir())
+    assert figures and figures == sorted(p.name for p in (tmp_path / "there" / "figures").iterdir())
+    for f in figures:
+        assert (tmp_path / "here" / "figures" / f).read_bytes() == (tmp_path / "there" / "figures" / f).read_bytes(), f
+
+
+@pytest.mark.parametrize("names, jobs, message", [(["nope"], 1, "unknown reports"), (None, 0, "jobs must be"),
+                                                  (None, True, "jobs must be"), (None, 1.5, "jobs must be")])
+def test_build_rejects_an_unknown_report_and_a_bad_number_of_jobs(names, jobs, message):
+    with pytest.raises(ValueError, match=message):
+        report.build(names, jobs=jobs)
+
+
+def test_the_corpus_result_is_joined_from_its_rows_in_the_manifests_order():
+    from crosscheck.verify import corpus
+    rows = [corpus.CorpusRow(e, None, "not read") for e in corpus.load_manifest()]
+    assert [r.entry.id for r in corpus.public_robots(corpus.CORPUS, rows).rows] == [r.entry.id for r in rows]
+    with pytest.raises(ValueError, match="manifest's robots in its order"):
+        corpus.public_robots(corpus.CORPUS, rows[::-1])
+    with pytest.raises(ValueError, match="manifest's robots in its order"):
+        corpus.public_robots(corpus.CORPUS, rows[1:])
+
+
 @pytest.mark.parametrize("factor, far", [(3.0, 1), (0.5, 0)])
 def test_ik_truth_counts_a_solution_far_from_every_branch_at_twice_the_guard_step(factor, far):
     """near_branch_rad's twin: a via-point whose θ'6 lies 3× the derived 2·Δθ'min (transcribed: the

@@ -17,6 +17,7 @@ import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Sequence
 
 import numpy as np
 
@@ -272,14 +273,27 @@ def right_angle_departure(joints) -> float:
     return total
 
 
-def build_public_robots(root: Path = CORPUS, n: int = CORPUS_N, seed: int | None = None) -> PublicRobotsResult:
-    """Verify every robot of the corpus at `root` (and its package's OPW file, where it has one)."""
+def verify_entry(entry: Entry, n: int = CORPUS_N, seed: int | None = None) -> CorpusRow:
+    """One robot of the corpus verified (and its package's OPW file, where it has one): a row of
+    `build_public_robots`, independent of every other row (the report builds them in parallel)."""
+    from .. import defaults
+    seed = defaults.DEFAULT_SEED if seed is None else seed
+    result, error = _verify(entry.file, entry, n, seed)
+    return CorpusRow(entry, result, error, compare_opw(entry, result, n, seed) if entry.opw else None)
+
+
+def public_robots(root: Path, rows: Sequence[CorpusRow], n: int = CORPUS_N, seed: int | None = None
+                  ) -> PublicRobotsResult:
+    """The corpus's result from its rows (`verify_entry` of every `load_manifest(root)` entry, in order)."""
     from .. import defaults
     seed = defaults.DEFAULT_SEED if seed is None else seed
     entries = load_manifest(root)
-    rows = []
-    for entry in entries:
-        result, error = _verify(entry.file, entry, n, seed)
-        rows.append(CorpusRow(entry, result, error, compare_opw(entry, result, n, seed) if entry.opw else None))
+    if [r.entry.id for r in rows] != [e.id for e in entries]:
+        raise ValueError(f"rows must be the manifest's robots in its order ({len(entries)}), got {len(rows)} rows")
     repos = tuple(dict.fromkeys(e.repository for e in entries))
     return PublicRobotsResult(Path(root), tuple(rows), n, seed, repos)
+
+
+def build_public_robots(root: Path = CORPUS, n: int = CORPUS_N, seed: int | None = None) -> PublicRobotsResult:
+    """Verify every robot of the corpus at `root` (and its package's OPW file, where it has one)."""
+    return public_robots(root, [verify_entry(e, n, seed) for e in load_manifest(root)], n, seed)
