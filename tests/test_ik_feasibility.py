@@ -111,14 +111,29 @@ def test_every_judged_catalogue_lin_is_feasible(name):
 
 
 def test_a_zero_without_a_feasible_lin_is_left_out_with_the_reason():
-    """IRB 4400L reaches Θ'3(2)** only with θ'2 within 12.5° of its lower limit: no LIN is designed
-    about it, the message says where it lies; the other zeros keep their LINs."""
-    robot = _public_robot("abb_irb4400l_30_243")
+    """IRB 1600 reaches Θ'3(2)** only with θ'2 within 1.5° of its upper limit, closer than END_MARGIN:
+    no LIN is designed about it, the message says where it lies; the other zeros keep their LINs."""
+    robot = _public_robot("abb_irb1600_6_12")
     p = sc.plan(robot)
     assert [(u.zero.locus, u.zero.root) for u in p.undesigned] == [(Locus.SHOULDER, 2)]
     reason = p.undesigned[0].reason
-    assert "[-95.0°, -82.5°]" in reason and "FREE_JOINT_MARGIN" in reason
+    assert "[61.5°, 63.0°]" in reason and "FREE_JOINT_MARGIN" in reason and "END_MARGIN" in reason
     assert {s.zero for s in p.scenarios if s.kind is ScenarioKind.THROUGH} == \
         {z for z in sc.reachable_zeros(robot) if z != p.undesigned[0].zero}
     with pytest.raises(sc.DesignError, match=r"Θ'3\(2\)\*\*"):
         sc.scenarios(robot)
+
+
+def test_a_zero_reached_only_near_a_limit_gets_its_lin_from_the_second_stage():
+    """IRB 4400L reaches Θ'3(2)** only for θ'2 in [−95°, −82.5°] (its lower limit −95°): no draw
+    FREE_JOINT_MARGIN inside the limits lies there, the second stage draws θ'2 in that band, and the
+    LINs it gives keep LIN_LIMIT_MARGIN inside the limits on OPW's branches."""
+    robot = _public_robot("abb_irb4400l_30_243")
+    zero = next(z for z in sc.reachable_zeros(robot) if (z.locus, z.root) == (Locus.SHOULDER, 2))
+    d = sc.design(robot, zero)
+    lo = robot.limits[1][0]
+    assert lo + sc.END_MARGIN <= d.q_s[1] < lo + sc.FREE_JOINT_MARGIN
+    assert math.radians(-95.0) <= d.q_s[1] <= math.radians(-82.5)
+    through = [s for s in sc.plan(robot).scenarios if s.zero == zero]
+    assert {s.kind for s in through} >= {ScenarioKind.FROM, ScenarioKind.THROUGH}
+    assert all(sc.feasible(robot, s) for s in through if s.kind is not ScenarioKind.BESIDE)

@@ -8,7 +8,8 @@ z0 (Θ'3(1)**, Θ'3(2)**, Fig. 6).  The LINs are designed for each robot from it
 limits (`design`), not from IRB-1400's geometry:
 
 - wrist and shoulder: a configuration q_s on the zero, the other joints drawn (seeded) inside
-  the limits; the LIN runs through FK(q_s) with constant orientation in the direction that
+  the limits (FREE_JOINT_MARGIN inside them; for a zero no such draw designs, END_MARGIN inside,
+  and a shoulder zero's θ'2 within the band where Θ'3** lies inside θ'3's limits); the LIN runs through FK(q_s) with constant orientation in the direction that
   crosses the locus fastest among the flange velocities that keep the orientation; "beside"
   moves it 1 mm along the one direction that such velocities lack at q_s.
 - elbow, arm folded (|O1O4| = |l2 − R|, R = √(l3² + λ4²)): the LIN is tangent in the arm plane
@@ -102,7 +103,8 @@ STRETCHED_RHO = (0.35, 0.75)
 #: [mm/rad²]), below 0.5 rad on every catalogue robot at 1 mrad; leaving radially (tilt π/2) it is
 #: 100–200 rad, beyond any max_step: the corrections restore the rank, not the conditioning.
 ELBOW_FROM_TILT = 1e-3
-#: Draws of the free joints before a zero is declared undesignable (a DesignError names it).
+#: Draws of the free joints in each of the two stages of `design` (FREE_JOINT_MARGIN inside the
+#: limits, then END_MARGIN) before a zero is declared undesignable (a DesignError names it).
 MAX_DRAWS = 400
 #: A LIN is judged only if every via-point of OPW's analytic branch continuous with its start lies
 #: this far inside every joint limit [rad] (`feasibility`).  The guarded iteration's path departs
@@ -452,9 +454,9 @@ def _arm_plane_normal(q: np.ndarray) -> np.ndarray:
     return np.array([math.sin(q[0]), -math.cos(q[0]), 0.0])
 
 
-def _stretched_theta2(robot: ri.Robot, q: np.ndarray, rho: float) -> float | None:
+def _stretched_theta2(robot: ri.Robot, q: np.ndarray, rho: float, margin: float) -> float | None:
     """θ'2 that puts O4 of the stretched arm (θ'3 = q[2]) at r = rho·l1 from z0, on the side of
-    O1 (the saddle-shaped part of the outer boundary), within the θ'2 range; None if none is."""
+    O1 (the saddle-shaped part of the outer boundary), `margin` inside the θ'2 range; None if none is."""
     D = abs(robot.l2) + math.hypot(robot.l3, robot.lambda4)
     ux = (rho - 1.0) * robot.l1 / D                 # radial component of O1→O4 / D
     if not -1.0 < ux < 1.0:
@@ -473,7 +475,7 @@ def _stretched_theta2(robot: ri.Robot, q: np.ndarray, rho: float) -> float | Non
     for uz in (math.sqrt(1 - ux * ux), -math.sqrt(1 - ux * ux)):
         target = math.atan2(uz, ux)
         t2 = math.remainder((target - psi(0.0)) / sense, 2 * math.pi)
-        if lo + FREE_JOINT_MARGIN <= t2 <= hi - FREE_JOINT_MARGIN:
+        if lo + margin <= t2 <= hi - margin:
             return t2
     return None
 
@@ -508,7 +510,8 @@ def _on_wrist_or_shoulder(robot: ri.Robot, zero: LocusZero, q: np.ndarray) -> tu
     return q, direction, rate, side, HALF_LENGTH_MM, "the constant-orientation direction that crosses the locus fastest"
 
 
-def _on_elbow(robot: ri.Robot, zero: LocusZero, q: np.ndarray, rng: np.random.Generator) -> tuple | str:
+def _on_elbow(robot: ri.Robot, zero: LocusZero, q: np.ndarray, rng: np.random.Generator, margin: float
+              ) -> tuple | str:
     """Put q on an elbow zero; the LIN is tangent to the boundary of the workspace there and stays
     inside it, "beside" is 1 mm into the workspace (module notes).  A REJECT_* reason if q cannot."""
     q[2] = zero.value(robot)
@@ -520,7 +523,7 @@ def _on_elbow(robot: ri.Robot, zero: LocusZero, q: np.ndarray, rng: np.random.Ge
         return (q, np.cross(_arm_plane_normal(q), radial), _rate_along(robot, q, np.cross(_arm_plane_normal(q), radial)),
                 radial, HALF_LENGTH_MM, "arm folded, tangent to the inner boundary in the arm plane")
     rho = rng.uniform(*STRETCHED_RHO)                 # stretched: the saddle-shaped part, 0 < r < l1
-    theta2 = _stretched_theta2(robot, q, rho)
+    theta2 = _stretched_theta2(robot, q, rho, margin)
     if theta2 is None:
         return REJECT_STRETCHED
     q[1] = theta2
@@ -539,7 +542,7 @@ def _on_elbow(robot: ri.Robot, zero: LocusZero, q: np.ndarray, rng: np.random.Ge
 #: Why a draw of `_candidate` was rejected (counted in a DesignError's message).
 REJECT_SHOULDER_ROOT = "Θ'3** of the drawn θ'2 has no real value or lies outside θ'3's limits"
 REJECT_STRETCHED = ("the stretched arm's wrist centre cannot lie between z0 and O1 (where alone a straight line "
-                    "passes through the outer boundary inside the workspace) with θ'2 FREE_JOINT_MARGIN inside "
+                    "passes through the outer boundary inside the workspace) with θ'2 the draw's margin inside "
                     "its limits")
 REJECT_ZERO = "the configuration on the zero is outside the limits or near another locus"
 REJECT_ENDS = "an end of the LIN does not solve, lies within END_MARGIN of a limit, near another locus or on the zero"
@@ -548,11 +551,16 @@ REJECT_LIMITS = "OPW's continuous branch of a LIN comes within LIN_LIMIT_MARGIN 
 REJECT_OTHER_LOCI = "OPW's continuous branch of a LIN passes within OTHER_LOCI_MIN of another locus"
 
 
-def _candidate(robot: ri.Robot, zero: LocusZero, rng: np.random.Generator) -> tuple[Design | None, str]:
-    """One seeded draw of a design about `zero`: (design, "") or (None, the REJECT_* reason)."""
+def _candidate(robot: ri.Robot, zero: LocusZero, rng: np.random.Generator, margin: float = FREE_JOINT_MARGIN,
+               theta2: np.ndarray | None = None) -> tuple[Design | None, str]:
+    """One seeded draw of a design about `zero`, the free joints `margin` inside their limits (θ'2
+    among `theta2` if given): (design, "") or (None, the REJECT_* reason)."""
     lim = robot.limits_array
-    q = rng.uniform(lim[:, 0] + FREE_JOINT_MARGIN, lim[:, 1] - FREE_JOINT_MARGIN)
-    placed = _on_elbow(robot, zero, q, rng) if zero.locus is Locus.ELBOW else _on_wrist_or_shoulder(robot, zero, q)
+    q = rng.uniform(lim[:, 0] + margin, lim[:, 1] - margin)
+    if theta2 is not None and len(theta2):
+        q[1] = theta2[rng.integers(len(theta2))]
+    placed = (_on_elbow(robot, zero, q, rng, margin) if zero.locus is Locus.ELBOW
+              else _on_wrist_or_shoulder(robot, zero, q))
     if isinstance(placed, str):
         return None, placed
     q, direction, rate, side, L, how = placed
@@ -639,22 +647,31 @@ def _lines_reachable(robot: ri.Robot, Ts: np.ndarray, d: Design) -> bool:
 SHOULDER_BAND_POINTS = 2001
 
 
-def _shoulder_band(robot: ri.Robot, zero: LocusZero) -> str:
-    """Where along θ'2's range the shoulder zero lies within θ'3's limits, for a DesignError."""
+def _shoulder_theta2(robot: ri.Robot, zero: LocusZero, margin: float = 0.0) -> np.ndarray:
+    """The θ'2 of a grid of SHOULDER_BAND_POINTS over θ'2's range, `margin` inside it, at which the
+    shoulder zero (Θ'3** or a 2π shift of it) lies within θ'3's limits."""
     lo, hi = robot.limits[1]
     lo3, hi3 = robot.limits[2]
     t2 = np.linspace(lo, hi, SHOULDER_BAND_POINTS)
+    t2 = t2[(t2 >= lo + margin) & (t2 <= hi - margin)]
     t3 = np.array([zero.value(robot, x) for x in t2])
     ok = np.zeros(len(t2), dtype=bool)
     for m in (-1, 0, 1):
         with np.errstate(invalid="ignore"):
             ok |= (t3 + 2 * math.pi * m >= lo3) & (t3 + 2 * math.pi * m <= hi3)
-    if not ok.any():
+    return t2[ok]
+
+
+def _shoulder_band(robot: ri.Robot, zero: LocusZero) -> str:
+    """Where along θ'2's range the shoulder zero lies within θ'3's limits, for a DesignError."""
+    lo, hi = robot.limits[1]
+    band = _shoulder_theta2(robot, zero)
+    if not len(band):
         return f"{zero.label} lies within θ'3's limits for no θ'2 of its range (grid of {SHOULDER_BAND_POINTS})"
-    a, b = np.degrees(t2[ok].min()), np.degrees(t2[ok].max())
+    a, b = np.degrees(band.min()), np.degrees(band.max())
     return (f"{zero.label} lies within θ'3's limits only for θ'2 in [{a:.1f}°, {b:.1f}°] of [{math.degrees(lo):.1f}°, "
-            f"{math.degrees(hi):.1f}°], and θ'2 is drawn FREE_JOINT_MARGIN = {math.degrees(FREE_JOINT_MARGIN):g}° "
-            "inside its limits")
+            f"{math.degrees(hi):.1f}°], and θ'2 is drawn FREE_JOINT_MARGIN = {math.degrees(FREE_JOINT_MARGIN):g}°, "
+            f"then within that band END_MARGIN = {math.degrees(END_MARGIN):g}°, inside its limits")
 
 
 def _check_seed(seed: object) -> int:
@@ -666,12 +683,14 @@ def _check_seed(seed: object) -> int:
 
 
 def design(robot: ri.Robot, zero: LocusZero, seed: int = SCENARIO_SEED) -> Design:
-    """The LIN about `zero` for `robot`: the first seeded draw whose configuration on the zero lies
-    within the limits, whose start and end (solved) lie END_MARGIN inside them, off the zero, and
+    """The LIN about `zero` for `robot`: the first seeded draw (MAX_DRAWS of the free joints
+    FREE_JOINT_MARGIN inside their limits, then, if none fits, MAX_DRAWS END_MARGIN inside them with a
+    shoulder zero's θ'2 in the band where Θ'3** lies within θ'3's limits: only an arm without room far
+    from its limits gets a LIN near them) whose configuration on the zero lies within the limits, whose start and end (solved) lie END_MARGIN inside them, off the zero, and
     OTHER_LOCI_MIN from the other loci (see the module's notes), and whose FROM and THROUGH LINs keep
     LIN_LIMIT_MARGIN inside every limit and OTHER_LOCI_MIN from the other loci on OPW's analytic
-    branches continuous with their start (`feasible`).  DesignError if no draw of MAX_DRAWS does: its
-    message counts the draws by the reason they failed and gives the best margin a LIN reached."""
+    branches continuous with their start (`feasible`).  DesignError if no draw of either stage does:
+    its message counts the draws by the reason they failed and gives the best margin a LIN reached."""
     return _designed(robot, zero, seed)[0]
 
 
@@ -683,8 +702,9 @@ def _designed(robot: ri.Robot, zero: LocusZero, seed: int) -> tuple[Design, dict
     rng = np.random.default_rng([seed, list(Locus).index(zero.locus), zero.root + 8])
     rejected: dict[str, int] = {}
     best: tuple[fz.LimitMargin, str] | None = None
-    for _ in range(MAX_DRAWS):
-        d, why = _candidate(robot, zero, rng)
+    band = _shoulder_theta2(robot, zero, END_MARGIN) if zero.locus is Locus.SHOULDER else None
+    for inside, theta2 in [(FREE_JOINT_MARGIN, None)] * MAX_DRAWS + [(END_MARGIN, band)] * MAX_DRAWS:
+        d, why = _candidate(robot, zero, rng, inside, theta2)
         if d is not None:
             try:
                 about = _scenarios_about(robot, d)
@@ -712,8 +732,9 @@ def _designed(robot: ri.Robot, zero: LocusZero, seed: int) -> tuple[Design, dict
         m = best[0].margin
         margin = (f"the best LIN ({best[1]}) keeps {best[0].where()} {m:.3g} rad "
                   f"{'inside' if m >= 0 else 'outside'} its limits (LIN_LIMIT_MARGIN {LIN_LIMIT_MARGIN:.3g} rad)")
-    raise DesignError(f"{robot.name}: no LIN about {zero.locus.value} {zero.label} fits the limits "
-                       f"in {MAX_DRAWS} draws (seed {seed}): {counts}; {margin}")
+    raise DesignError(f"{robot.name}: no LIN about {zero.locus.value} {zero.label} fits the limits in {MAX_DRAWS} "
+                       f"draws of the free joints FREE_JOINT_MARGIN inside them and {MAX_DRAWS} END_MARGIN inside "
+                       f"(seed {seed}): {counts}; {margin}")
 
 
 def _lin(robot: ri.Robot, theta0: np.ndarray, T1: np.ndarray, **kw) -> np.ndarray:
