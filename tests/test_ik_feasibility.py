@@ -137,3 +137,13 @@ def test_a_zero_reached_only_near_a_limit_gets_its_lin_from_the_second_stage():
     through = [s for s in sc.plan(robot).scenarios if s.zero == zero]
     assert {s.kind for s in through} >= {ScenarioKind.FROM, ScenarioKind.THROUGH}
     assert all(sc.feasible(robot, s) for s in through if s.kind is not ScenarioKind.BESIDE)
+
+
+@pytest.mark.parametrize("margin, other, ok", [
+    (sc.LIN_LIMIT_MARGIN, sc.OTHER_LOCI_MIN, True),            # exactly at both bounds: feasible
+    (0.5 * sc.LIN_LIMIT_MARGIN, 1.0, False),                    # inside the limits, but within the margin
+    (1.0, 0.5 * sc.OTHER_LOCI_MIN, False),                      # half OTHER_LOCI_MIN from another locus
+    (1.0, -math.inf, False),                                    # no via-point to measure
+])
+def test_a_lin_is_feasible_only_with_the_margin_to_the_limits_and_to_the_other_loci(margin, other, ok):
+    assert sc.Feasibility(fz.LimitMargin(margin, 3, 1), other).ok is ok

@@ -5,6 +5,8 @@ and, over the whole corpus (the report's own run), no check disagrees on a robot
 from __future__ import annotations
 
 import json
+import math
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -130,3 +132,36 @@ def test_each_opw_file_agrees_with_its_urdf_as_found_by_hand(built):
     rows = [r for r in built["public_robots"].rows if r.opw is not None]
     assert {r.entry.id: r.opw.agrees for r in rows} == {r.entry.id: r.entry.opw_agrees_with_file for r in rows}
     assert {r.entry.id for r in rows if r.opw.agrees is False} >= {"motoman_gp35l", "motoman_gp70l"}
+
+
+def _verdict(in_family: bool, failed: tuple[str, ...] = ()) -> SimpleNamespace:
+    """What `Expected.of` and `CorpusRow.failures` read of a verify: its family verdict and findings."""
+    findings = [SimpleNamespace(condition=SimpleNamespace(value=c), ok=False) for c in failed]
+    findings.append(SimpleNamespace(condition=SimpleNamespace(value="other"), ok=True))
+    return SimpleNamespace(in_family=in_family, fit=SimpleNamespace(findings=findings), failures=(),
+                           family_verdict="in" if in_family else "out", reasons=failed)
+
+
+def test_an_expected_verdict_matches_the_family_verdict_and_exactly_the_failed_conditions():
+    inside, outside = corpus.Expected(True), corpus.Expected(False, ("lateral_offset",))
+    assert inside.of(_verdict(True)) and not inside.of(_verdict(False, ("lateral_offset",)))
+    assert outside.of(_verdict(False, ("lateral_offset",))) and not outside.of(_verdict(True))
+    assert not outside.of(_verdict(False, ("perpendicular_12",)))
+    assert not outside.of(_verdict(False, ("lateral_offset", "perpendicular_12")))
+
+
+def test_a_family_verdict_other_than_the_manifests_is_a_failure_of_the_suite():
+    entry = BY_ID["kuka_kr6r700sixx"]
+    assert entry.expected.in_family
+    assert corpus.CorpusRow(entry, _verdict(True)).failures == ()
+    (failure,) = corpus.CorpusRow(entry, _verdict(False, ("lateral_offset",))).failures
+    assert failure.what == "family verdict not the expected one" and "kuka_kr6r700sixx" in failure.where
+
+
+@pytest.mark.parametrize("position, rotation, agrees", [
+    (1.0, 1.0, True), (1.0001, 1.0, False), (1.0, 1.0001, False), (math.nan, 0.0, None)])
+def test_an_opw_file_agrees_with_its_urdf_within_both_bounds(position, rotation, agrees):
+    """Bounds 1 mm and 1 (rotation entries): the flanges agree at the bounds, not beyond either."""
+    comparison = corpus.OpwComparison(None, "", position_max_mm=position, rotation_max=rotation, bound_mm=1.0,
+                                      rotation_bound=1.0)
+    assert comparison.agrees is agrees

@@ -691,3 +691,14 @@ def test_a_library_that_cannot_read_the_file_fails_the_pose_check_naming_it(kr6_
     both = vf.checks.pose_check(src, info, fit, 20, np.random.default_rng(SEED), ("pinocchio", "pytorch_kinematics"))
     assert both.verdict is vf.Verdict.DISAGREES and both.compared > 0 and "pinocchio" in str(both.failures[0])
 
+
+
+def test_a_check_not_judged_neither_agrees_nor_fails():
+    from crosscheck.failures import Failure
+    from crosscheck.verify.checks import Verdict, judge, not_judged
+    skipped = not_judged("ik", "no LIN fits the limits")
+    assert (skipped.verdict, skipped.ok, skipped.judged, skipped.failures) == (Verdict.NOT_JUDGED, False, False, ())
+    agreed = judge("pose", 3, "agrees", {}, ())
+    assert (agreed.ok, agreed.judged) == (True, True)
+    failed = judge("pose", 3, "FAILED", {}, (Failure("pose", "x"),))
+    assert (failed.ok, failed.judged) == (False, True)
