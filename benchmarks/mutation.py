@@ -9,11 +9,14 @@ What it does, with nothing to do by hand:
 2. runs mutmut (configured in pyproject.toml, [tool.mutmut]: the files, the fast test selection)
    on the functions in SELECTION: ref_impl's kinematics, jacobian, singularities, ik (the front, its
    rules and the NumPy backend; not the compiled one), robots, the pose and scalar checks of the
-   input gate, and the verdict code of crosscheck (compare.py's Record and its helpers, section4.py);
+   input gate, and the verdict code of crosscheck (compare.py's Record and its helpers, section4.py,
+   verify's chain extraction and family classification);
 3. mutmut does not mutate decorated functions, so the properties that decide verdicts
-   (Record.jac_ok, det_ok, near_ok, ok; Claim.ok; Printed.half_unit) and the named tolerances
-   (module constants, also not mutated) get HAND_MUTANTS: each is applied to a fresh copy and the
-   same fast tests are run; a tolerance loosened tenfold must be caught;
+   (Record.jac_ok, det_ok, near_ok, ok; Claim.ok; Printed.half_unit; verify's Check.ok and judged,
+   VerifyResult.ok and status, the corpus's Expected.of, OpwComparison.agrees and CorpusRow.failures,
+   the IK check's Feasibility.ok) and the named tolerances (module constants, also not mutated) get
+   HAND_MUTANTS: each is applied to a fresh copy and the same fast tests are run, its subject's test
+   files first; a tolerance loosened tenfold must be caught;
 4. reads mutmut's results (`mutmut results --all true`, `mutmut show NAME`), attaches the verdict
    of VERDICTS to each surviving mutant (equivalent, with the reason), and writes the score, the
    command, the runtime and every surviving mutant to benchmarks/mutation.md.
@@ -57,6 +60,8 @@ SELECTION = (
     "crosscheck.compare.engine.x__slopes__mutmut_*", "crosscheck.compare.engine.x__sign_ok__mutmut_*",
     "crosscheck.compare.engine.x__near_singular__mutmut_*", "crosscheck.compare.engine.x__fk_and_entries__mutmut_*",
     "crosscheck.compare.engine.x_compare__mutmut_*",
+    # verify's chain extraction and family classification
+    "crosscheck.verify.chain.*", "crosscheck.verify.classify.*",
 )
 
 
@@ -68,6 +73,8 @@ class HandMutant:
     old: str
     new: str
     what: str
+    #: The subject's test files, run before the rest of the selection (pytest -x stops at the first failure).
+    first: tuple[str, ...] = ()
 
 
 HAND_MUTANTS = (
@@ -87,8 +94,8 @@ HAND_MUTANTS = (
                "return True", "Record.near_ok: always true"),
     HandMutant("crosscheck/compare/engine.py", "return all(ok for _, ok in self.checks())", "return True",
                "Record.ok: always true"),
-    HandMutant("crosscheck/section4.py", "        return self.holds\n", "        return True\n", "Claim.ok: always true"),
-    HandMutant("crosscheck/section4.py", "return HOLDS if self.holds else FAILS", "return HOLDS",
+    HandMutant("crosscheck/paper/section4.py", "        return self.holds\n", "        return True\n", "Claim.ok: always true"),
+    HandMutant("crosscheck/paper/section4.py", "return HOLDS if self.holds else FAILS", "return HOLDS",
                "Claim.verdict: always holds"),
     HandMutant("crosscheck/paper/numbers.py", "Decimal(5).scaleb(exponent - 1)", "Decimal(5).scaleb(exponent)",
                "Printed.half_unit ×10 (the Section 4 agreement tolerance)"),
@@ -142,6 +149,52 @@ HAND_MUTANTS = (
     HandMutant("crosscheck/verify/checks.py", "TILT_GAIN = 2.5", "TILT_GAIN = 5.0", "TILT_GAIN ×2 (its former value)"),
     HandMutant("ref_impl/tolerances.py", "DAMPING_MAX = EPS ** -0.5", "DAMPING_MAX = 10 * EPS ** -0.5", "DAMPING_MAX ×10"),
     HandMutant("ref_impl/robots.py", "GEOMETRY_ATOL_RAD = 1e-6", "GEOMETRY_ATOL_RAD = 1e-5", "GEOMETRY_ATOL_RAD ×10"),
+    # verify's verdicts: a check's, a verify's, the corpus's, and the IK check's feasible LINs
+    HandMutant("crosscheck/verify/checks.py", "        return self.verdict is Verdict.AGREES\n",
+               "        return self.verdict is not Verdict.DISAGREES\n", "Check.ok: a check not judged counts as agreeing",
+               first=("tests/test_verify.py",)),
+    HandMutant("crosscheck/verify/checks.py", "        return self.verdict is not Verdict.NOT_JUDGED\n",
+               "        return True\n", "Check.judged: always true",
+               first=("tests/test_verify.py",)),
+    HandMutant("crosscheck/verify/run.py", "                and any(c.judged for c in self.checks))",
+               "                and True)", "VerifyResult.ok: a verify that judged nothing agrees",
+               first=("tests/test_verify.py",)),
+    HandMutant("crosscheck/verify/run.py", "not any(c.verdict is Verdict.DISAGREES for c in self.checks)",
+               "not any(c.verdict is Verdict.DISAGREES for c in self.checks[1:])",
+               "VerifyResult.ok: the first check's disagreement ignored",
+               first=("tests/test_verify.py",)),
+    HandMutant("crosscheck/verify/run.py", "        return Status.AGREES if self.ok else Status.DISAGREES",
+               "        return Status.AGREES", "VerifyResult.status: always exit 0 in the family",
+               first=("tests/test_verify.py",)),
+    HandMutant("crosscheck/verify/run.py", "        if not self.in_family:\n            return Status.OUT_OF_FAMILY",
+               "        if False:\n            return Status.OUT_OF_FAMILY", "VerifyResult.status: out of the family not exit 3",
+               first=("tests/test_verify.py",)),
+    HandMutant("crosscheck/verify/corpus.py", "        if result.in_family != self.in_family:\n            return False",
+               "        if False:\n            return False", "Expected.of: the family verdict not compared",
+               first=("tests/test_public_robots.py",)),
+    HandMutant("crosscheck/verify/corpus.py", "tuple(sorted(f.condition.value for f in result.fit.findings if not f.ok)) == \\\n            self.conditions",
+               "True", "Expected.of: the failed conditions not compared",
+               first=("tests/test_public_robots.py",)),
+    HandMutant("crosscheck/verify/corpus.py", "self.position_max_mm <= self.bound_mm and",
+               "self.position_max_mm <= 10 * self.bound_mm and", "OpwComparison.agrees: position bound ×10",
+               first=("tests/test_public_robots.py",)),
+    HandMutant("crosscheck/verify/corpus.py", "and self.rotation_max <= self.rotation_bound)",
+               "and self.rotation_max <= 10 * self.rotation_bound)", "OpwComparison.agrees: rotation bound ×10",
+               first=("tests/test_public_robots.py",)),
+    HandMutant("crosscheck/verify/corpus.py", "        if not self.as_expected:\n",
+               "        if False:\n", "CorpusRow.failures: an unexpected family verdict not a failure",
+               first=("tests/test_public_robots.py",)),
+    HandMutant("crosscheck/ik/scenarios.py", "        return self.limits.margin >= LIN_LIMIT_MARGIN and",
+               "        return self.limits.margin >= 0 and", "Feasibility.ok: no margin to the limits",
+               first=("tests/test_ik_feasibility.py",)),
+    HandMutant("crosscheck/ik/scenarios.py", "and self.other_loci >= OTHER_LOCI_MIN\n",
+               "and True\n", "Feasibility.ok: the other loci not kept away",
+               first=("tests/test_ik_feasibility.py",)),
+    HandMutant("crosscheck/ik/scenarios.py", "LIN_LIMIT_MARGIN = math.radians(0.5)", "LIN_LIMIT_MARGIN = math.radians(0.05)",
+               "LIN_LIMIT_MARGIN ÷10",
+               first=("tests/test_ik_feasibility.py",)),
+    HandMutant("crosscheck/ik/scenarios.py", "OTHER_LOCI_MIN = 0.02", "OTHER_LOCI_MIN = 0.002", "OTHER_LOCI_MIN ÷10",
+               first=("tests/test_ik_feasibility.py",)),
 )
 
 #: Verdicts on the mutants no test detects, keyed by "function: mutated line" (the function without
@@ -480,6 +533,13 @@ VERDICTS: dict[str, str] = {
         'equivalent: the extra candidate (⌊hi5/π⌋ + 1)·π lies above hi5 and the filter on the next line removes it',
     'ref_impl.singularities.x_locus_reachability: wrist_zeros = wrist_zeros[(wrist_zeros >= lo5) | (wrist_zeros <= hi5)]':
         'equivalent in practice: the candidates kπ, ⌈lo5/π⌉ ≤ k ≤ ⌊hi5/π⌋, already lie in [lo5, hi5] (up to the rounding of kπ), so the filter keeps them all either way',
+    # crosscheck.verify.chain
+    'crosscheck.verify.chain.x__bound: return 0.0 if (value is None) and False else value':
+        'equivalent: a moving joint reaching this line has its bound (a revolute joint without both is refused before, a continuous one without both returns CONTINUOUS_RANGE_RAD above)',
+    'crosscheck.verify.chain.x__bound: return 1.0 if value is None else value':
+        'equivalent: a moving joint reaching this line has its bound (a revolute joint without both is refused before, a continuous one without both returns CONTINUOUS_RANGE_RAD above)',
+    'crosscheck.verify.chain.x_snap_right_angles: snap = (j.rpy_half_unit >= 0) & (np.abs(change) <= j.rpy_half_unit) & (change != 0)':
+        'equivalent: where the half unit is 0 (an angle not written), |change| ≤ 0 leaves only change = 0, which change != 0 excludes',
 }
 
 STATUS_DETECTED = {"killed", "timeout", "caught by type check"}
@@ -701,9 +761,15 @@ def _pytest_args(config: dict, files: list[str]) -> list[str]:
     return ["-x", "-q", *config.get("pytest_add_cli_args", []), *files]
 
 
-def run_hand_mutants(work: Path, config: dict, files: list[str]) -> list[tuple[HandMutant, str]]:
+def run_hand_mutants(work: Path, config: dict, files: list[str], known: dict | None = None
+                     ) -> list[tuple[HandMutant, str]]:
+    """Each hand mutant applied to a fresh copy of the tree and the tests run; known: results of an
+    earlier run to keep, by mutant (a mutant not in it, or that survived there, is run again)."""
     results = []
     for i, hm in enumerate(HAND_MUTANTS):
+        if known is not None and known.get(hm, "survived") != "survived":
+            results.append((hm, known[hm]))
+            continue
         tree = work / "hand" / f"m{i:02d}"
         if tree.exists():
             shutil.rmtree(tree)
@@ -715,7 +781,8 @@ def run_hand_mutants(work: Path, config: dict, files: list[str]) -> list[tuple[H
             continue
         path.write_text(src.replace(hm.old, hm.new), encoding="utf-8")
         env = _env() | {"PYTHONPATH": str(tree)}
-        rc = subprocess.run(["nice", sys.executable, "-m", "pytest", *_pytest_args(config, files)], cwd=tree, env=env,
+        ordered = [*hm.first, *(f for f in files if f not in hm.first)]
+        rc = subprocess.run(["nice", sys.executable, "-m", "pytest", *_pytest_args(config, ordered)], cwd=tree, env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode
         results.append((hm, {0: "survived", 1: "killed"}.get(rc, f"killed (pytest exit {rc})")))
         shutil.rmtree(tree)
@@ -773,9 +840,16 @@ def render(summary: Summary, command: str) -> str:
     killed_hand = sum(s.startswith("killed") for _, s in hand)
     lines += ["", f"## Hand mutants ({killed_hand} of {len(hand)} killed)", "",
               "mutmut does not mutate decorated functions (the verdict properties) nor module constants (the "
-              "named tolerances); these edits are applied one at a time and the same tests run.", "",
-              "| file | mutant | result |", "|---|---|---|"]
-    lines += [f"| {hm.path} | {hm.what} | {status} |" for hm, status in hand]
+              "named tolerances); these edits are applied one at a time and the same tests run, the subject's own "
+              "test files first (also where the selection above does not hold them).", "",
+              "| file | hand mutants | killed |", "|---|---|---|"]
+    per_file = collections.defaultdict(list)
+    for hm, status in hand:
+        per_file[hm.path].append(status.startswith("killed"))
+    lines += [f"| {path} | {len(k)} | {sum(k)} |" for path, k in sorted(per_file.items())]
+    lines += ["", "| file | mutant | tests run first | result |", "|---|---|---|---|"]
+    lines += [f"| {hm.path} | {hm.what} | {', '.join(f'`{t}`' for t in hm.first) or '—'} | {status} |"
+              for hm, status in hand]
     survivors = [m for m in mutants if m.status not in STATUS_DETECTED and not m.verdict.startswith(MESSAGE)]
     messages = [m for m in mutants if m.verdict.startswith(MESSAGE)]
     lines += ["", f"## Mutants not detected ({len(survivors)}, and {len(messages)} error-message texts)", ""]
@@ -808,6 +882,8 @@ def main(argv: list[str] | None = None) -> int:
                     help="do not run the hand mutants (reuse an earlier run's in --workdir, if any)")
     ap.add_argument("--only", nargs="+", metavar="GLOB", help="mutate only these of SELECTION (development)")
     ap.add_argument("--report-only", action="store_true", help="do not run mutmut: re-read its results in --workdir")
+    ap.add_argument("--rerun-survivors", action="store_true",
+                    help="of the hand mutants, run again only those that survived the earlier run in --workdir")
     args = ap.parse_args(argv)
     config = _config()
     _check_selection(config)
@@ -833,8 +909,13 @@ def main(argv: list[str] | None = None) -> int:
     summary.mutants = read_results(work)
     saved = work / "hand-results.json"
     if not args.skip_hand:
+        known = None
+        if args.rerun_survivors and saved.exists():
+            by_edit = {(hm.path, hm.old, hm.new): hm for hm in HAND_MUTANTS}
+            known = {by_edit[(p, o, n)]: st for p, o, n, st in json.loads(saved.read_text(encoding="utf-8"))["results"]
+                     if (p, o, n) in by_edit}
         start = time.monotonic()
-        summary.hand = run_hand_mutants(work, config, files)
+        summary.hand = run_hand_mutants(work, config, files, known)
         summary.seconds_hand = time.monotonic() - start
         saved.write_text(json.dumps({"seconds": summary.seconds_hand,
                                      "results": [[hm.path, hm.old, hm.new, st] for hm, st in summary.hand]}),
@@ -845,7 +926,8 @@ def main(argv: list[str] | None = None) -> int:
         summary.hand = [(by_edit[(p, o, n)], st) for p, o, n, st in data["results"] if (p, o, n) in by_edit]
         summary.seconds_hand = data["seconds"]
     command = "nice python benchmarks/mutation.py" + f" --max-children {args.max_children}" + (
-        " --keep" if args.keep else "")       # --keep: mutmut re-ran only the functions changed since the last run
+        " --keep" if args.keep else "") + (" --rerun-survivors" if args.rerun_survivors else "")
+    # --keep: mutmut re-ran only the mutants without a result; --rerun-survivors: the hand mutants that had survived
     args.out.write_text(render(summary, command), encoding="utf-8")
     c = score(summary.mutants, summary.hand)
     unexplained = [m for m in summary.mutants if m.status not in STATUS_DETECTED and not m.verdict]
