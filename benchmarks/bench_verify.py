@@ -1,7 +1,9 @@
 """Wall time of `crosscheck verify FILE` as a user runs it (a new process, the default n), per check,
 on public robot descriptions of tests/data/public_robots/: a URDF, a xacro and an OPW parameter
-file; and of `crosscheck report --only public_robots` (the whole corpus at its CORPUS_N) in one
-process and on every core.  Each check's share of its verify is stated (a ratio within one run).
+file; with --corpus, the time per robot of the public corpus (`crosscheck.verify.corpus.verify_entry`
+at CORPUS_N, one process, as `crosscheck report --jobs 1` builds it) and the corpus report on every
+core (`crosscheck report --only public_robots`).  Ratios are taken within the run: each check's share
+of its verify, the corpus on every core against one process.
 
     nice .venv/bin/python benchmarks/bench_verify.py [--repeat 3] [--corpus]
 
@@ -50,7 +52,21 @@ def run_verify(path: Path, extra: tuple[str, ...]) -> tuple[float, dict[str, flo
     return wall, checks, run.returncode
 
 
-def run_corpus(jobs: int) -> float:
+def corpus_times() -> list[tuple[str, float]]:
+    """(robot id, seconds) of every corpus row, built one after the other in this process."""
+    os.environ["CROSSCHECK_PROGRESS"] = "off"
+    sys.path.insert(0, str(ROOT))
+    from crosscheck.verify import corpus
+    out = []
+    for entry in corpus.load_manifest():
+        t = time.perf_counter()
+        corpus.verify_entry(entry)
+        out.append((entry.id, time.perf_counter() - t))
+    return out
+
+
+def corpus_report_s(jobs: int) -> float:
+    """Wall time of `crosscheck report --only public_robots --jobs jobs` in a new process [s]."""
     with tempfile.TemporaryDirectory() as out:
         t = time.perf_counter()
         subprocess.run([sys.executable, "-m", "crosscheck", "report", "--only", "public_robots", "--out", out,
@@ -61,7 +77,7 @@ def run_corpus(jobs: int) -> float:
 
 def render(rows, corpus, load, repeat: int) -> str:
     import numpy as np
-    lines = [BEGIN, "", "# Benchmark: `crosscheck verify` (benchmarks/bench_verify.py)", "",
+    lines = [BEGIN, "", "# Benchmark: crosscheck verify (benchmarks/bench_verify.py)", "",
              f"Each verify a new process with the default n, as a user runs it (imports, numba's compile and the "
              f"symbolic proofs included); the median of {repeat} runs. Python {platform.python_version()}, numpy "
              f"{np.__version__}, {os.cpu_count()} cores, `nice` {os.nice(0)}, load average {load[0]:.2f} before and "
@@ -73,10 +89,16 @@ def render(rows, corpus, load, repeat: int) -> str:
         lines.append(f"| `{path.name}` | {status} | {wall:.1f} | {shares} | "
                      f"{'met' if wall <= GOAL_S else 'NOT met'} |")
     if corpus:
-        lines += ["", "`crosscheck report --only public_robots` (the whole corpus at CORPUS_N), one run each:", "",
-                  "| processes | wall [s] | / one process |", "|---|---|---|"]
-        one = corpus[1]
-        lines += [f"| {jobs} | {t:.0f} | {t / one:.2f} |" for jobs, t in sorted(corpus.items())]
+        times, jobs, parallel = corpus
+        t = sorted(x for _, x in times)
+        slowest = sorted(times, key=lambda x: -x[1])[:5]
+        lines += ["", "## Benchmark: crosscheck verify on the public corpus", "",
+                  f"Every robot of tests/data/public_robots/ (and its package's OPW file) at CORPUS_N, one after the "
+                  f"other in one process: {len(t)} robots in {sum(t):.0f} s; per robot median {statistics.median(t):.2f} s, "
+                  f"max {t[-1]:.1f} s (the first robot pays the process's imports, numba's compile and the symbolic "
+                  f"proofs). Slowest: " + ", ".join(f"{i} {x:.1f} s" for i, x in slowest) + ".", "",
+                  f"`crosscheck report --only public_robots --jobs {jobs}` (a task per robot): {parallel:.0f} s wall, "
+                  f"{parallel / sum(t):.2f} of the one-process sum."]
     return "\n".join(lines + ["", END]) + "\n"
 
 
@@ -105,11 +127,11 @@ def main() -> None:
         wall, checks, status = runs[k]
         rows.append((path, status, statistics.median(r[0] for r in runs), checks))
         print(f"{path.name}: {wall:.1f} s, exit {status}, {checks}", file=sys.stderr)
-    corpus = {}
+    corpus = None
     if args.corpus:
-        for jobs in sorted({1, os.cpu_count() or 1}):
-            corpus[jobs] = run_corpus(jobs)
-            print(f"corpus, {jobs} processes: {corpus[jobs]:.0f} s", file=sys.stderr)
+        jobs = os.cpu_count() or 1
+        corpus = (corpus_times(), jobs, corpus_report_s(jobs))
+        print(f"corpus: {sum(x for _, x in corpus[0]):.0f} s in one process, {corpus[2]:.0f} s on {jobs}", file=sys.stderr)
     text = render(rows, corpus, (load0, os.getloadavg()[0]), args.repeat)
     write_section(text, args.out)
     print(text)

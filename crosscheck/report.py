@@ -100,8 +100,8 @@ class Parts:
 @dataclass(frozen=True)
 class Maker:
     """How one report is made: `build()` → its typed result, `write(result, out_dir)` → Report.
-    seconds: its build time on one core (measured by `bash .ci/run main`), only to start the longest
-    builds first; parts: how to build it in parallel parts (`Parts`), if it can be."""
+    seconds: its build time in one process (measured: `crosscheck report --jobs 1`), only to start the
+    longest builds first; parts: how to build it in parallel parts (`Parts`), if it can be."""
 
     build: Callable[[], object]
     write: Callable[[object, Path], Report]
@@ -138,8 +138,7 @@ def _task(name: str, part) -> object:
 def build(names: Sequence[str] | None = None, jobs: int | None = None) -> dict[str, object]:
     """The typed results of the named reports (default: all), by name, in REPORTS's order, built in
     `jobs` worker processes (default `default_jobs()`; 1, or a single task: in this process, one after
-    the other).
-    A task that raises stops the build with its exception."""
+    the other).  A task that raises stops the build with its exception."""
     names = list(REPORTS) if names is None else list(names)
     unknown = [n for n in names if n not in REPORTS]
     if unknown:
