@@ -95,7 +95,7 @@ def render(rows, corpus, load, repeat: int) -> str:
         lines += ["", "## Benchmark: crosscheck verify on the public corpus", "",
                   f"Every robot of tests/data/public_robots/ (and its package's OPW file) at CORPUS_N, one after the "
                   f"other in one process: {len(t)} robots in {sum(t):.0f} s; per robot median {statistics.median(t):.2f} s, "
-                  f"max {t[-1]:.1f} s (the first robot pays the process's imports, numba's compile and the symbolic "
+                  f"max {t[-1]:.1f} s (the first robot also pays the process's imports, numba's compile and the symbolic "
                   f"proofs). Slowest: " + ", ".join(f"{i} {x:.1f} s" for i, x in slowest) + ".", "",
                   f"`crosscheck report --only public_robots --jobs {jobs}` (a task per robot): {parallel:.0f} s wall, "
                   f"{parallel / sum(t):.2f} of the one-process sum."]
