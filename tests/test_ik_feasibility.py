@@ -142,7 +142,8 @@ def test_a_zero_reached_only_near_a_limit_gets_its_lin_from_the_second_stage():
 @pytest.mark.parametrize("margin, other, ok", [
     (sc.LIN_LIMIT_MARGIN, sc.OTHER_LOCI_MIN, True),            # exactly at both bounds: feasible
     (0.5 * sc.LIN_LIMIT_MARGIN, 1.0, False),                    # inside the limits, but within the margin
-    (1.0, 0.5 * sc.OTHER_LOCI_MIN, False),                      # half OTHER_LOCI_MIN from another locus
+    (math.radians(0.25), 1.0, False),                           # 0.25°: half of LIN_LIMIT_MARGIN = 0.5°
+    (1.0, 0.01, False),                                         # half of OTHER_LOCI_MIN = 0.02 from another locus
     (1.0, -math.inf, False),                                    # no via-point to measure
 ])
 def test_a_lin_is_feasible_only_with_the_margin_to_the_limits_and_to_the_other_loci(margin, other, ok):
