@@ -9,8 +9,8 @@ limits (`design`), not from IRB-1400's geometry:
 
 - wrist and shoulder: a configuration q_s on the zero, the other joints drawn (seeded) inside
   the limits (FREE_JOINT_MARGIN inside them; for a zero no such draw designs, END_MARGIN inside,
-  and a shoulder zero's θ'2 within the band where Θ'3** lies inside θ'3's limits); the LIN runs through FK(q_s) with constant orientation in the direction that
-  crosses the locus fastest among the flange velocities that keep the orientation; "beside"
+  and a shoulder zero's θ'2 within the band where Θ'3** lies inside θ'3's limits); the LIN runs
+  through FK(q_s) with constant orientation in the direction that crosses the locus fastest among the flange velocities that keep the orientation; "beside"
   moves it 1 mm along the one direction that such velocities lack at q_s.
 - elbow, arm folded (|O1O4| = |l2 − R|, R = √(l3² + λ4²)): the LIN is tangent in the arm plane
   to the inner boundary of the workspace (it stays outside it); "beside" is 1 mm further out.
@@ -686,8 +686,9 @@ def design(robot: ri.Robot, zero: LocusZero, seed: int = SCENARIO_SEED) -> Desig
     """The LIN about `zero` for `robot`: the first seeded draw (MAX_DRAWS of the free joints
     FREE_JOINT_MARGIN inside their limits, then, if none fits, MAX_DRAWS END_MARGIN inside them with a
     shoulder zero's θ'2 in the band where Θ'3** lies within θ'3's limits: only an arm without room far
-    from its limits gets a LIN near them) whose configuration on the zero lies within the limits, whose start and end (solved) lie END_MARGIN inside them, off the zero, and
-    OTHER_LOCI_MIN from the other loci (see the module's notes), and whose FROM and THROUGH LINs keep
+    from its limits gets a LIN near them) whose configuration on the zero lies within the limits,
+    whose start and end (solved) lie END_MARGIN inside them, off the zero, and OTHER_LOCI_MIN from the
+    other loci (see the module's notes), and whose FROM and THROUGH LINs keep
     LIN_LIMIT_MARGIN inside every limit and OTHER_LOCI_MIN from the other loci on OPW's analytic
     branches continuous with their start (`feasible`).  DesignError if no draw of either stage does:
     its message counts the draws by the reason they failed and gives the best margin a LIN reached."""
@@ -702,9 +703,12 @@ def _designed(robot: ri.Robot, zero: LocusZero, seed: int) -> tuple[Design, dict
     rng = np.random.default_rng([seed, list(Locus).index(zero.locus), zero.root + 8])
     rejected: dict[str, int] = {}
     best: tuple[fz.LimitMargin, str] | None = None
-    band = _shoulder_theta2(robot, zero, END_MARGIN) if zero.locus is Locus.SHOULDER else None
-    for inside, theta2 in [(FREE_JOINT_MARGIN, None)] * MAX_DRAWS + [(END_MARGIN, band)] * MAX_DRAWS:
-        d, why = _candidate(robot, zero, rng, inside, theta2)
+    band = None
+    for k in range(2 * MAX_DRAWS):
+        second = k >= MAX_DRAWS                         # the second stage: END_MARGIN, θ'2 in the band
+        if k == MAX_DRAWS and zero.locus is Locus.SHOULDER:
+            band = _shoulder_theta2(robot, zero, END_MARGIN)
+        d, why = _candidate(robot, zero, rng, END_MARGIN if second else FREE_JOINT_MARGIN, band)
         if d is not None:
             try:
                 about = _scenarios_about(robot, d)
