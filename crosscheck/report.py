@@ -192,8 +192,8 @@ def write_reports(out_dir: Path, only: tuple[str, ...] | None = None, built: dic
                   jobs: int | None = 1) -> list[Report]:
     """Write every report (or those named in `only`) into out_dir and, for a full run, the index;
     return the Reports.  built: typed results already built, by report name (the tests share them);
-    the others are built in `jobs` processes (`build`; None: one per core).  Each report is a `progress.step` (a bar on a
-    terminal, a line per report elsewhere)."""
+    the others are built in `jobs` processes (`build`; None: one per core).  Each report is a
+    `progress.step` (a bar on a terminal, a line per report elsewhere)."""
     from . import progress
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)

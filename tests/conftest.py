@@ -41,8 +41,7 @@ class Built:
     def __getitem__(self, name: str):
         from crosscheck import report
         if name not in self._cache:              # a report of parts (the corpus) on every core
-            jobs = report.default_jobs() if report.REPORTS[name].parts is not None else 1
-            self._cache.update(report.build([name], jobs=jobs))
+            self._cache.update(report.build([name]))
         return self._cache[name]
 
     def all(self) -> dict:
