@@ -43,7 +43,7 @@ from crosscheck.libraries import pinocchio as pa
 from ref_impl import ik
 from ref_impl.ik import _numba
 
-OUT = Path(__file__).resolve().parent / "results.md"
+from results_md import OUT, write_section
 BEGIN, END = "<!-- bench_ik:begin -->", "<!-- bench_ik:end -->"
 PEERS_BEGIN, PEERS_END = "<!-- bench_ik_peers:begin -->", "<!-- bench_ik_peers:end -->"
 ROBOT = ri.IRB1400
@@ -432,18 +432,6 @@ def render_peers(rows: list[PeerTime], pin_t: float, load, repeat: int) -> str:
     return "\n".join(lines + ["", PEERS_END]) + "\n"
 
 
-def write_section(text: str, out: Path = OUT, begin: str = BEGIN, end: str = END) -> None:
-    """Replace this benchmark's marked section of `out` (append it if absent), keep the rest."""
-    old = out.read_text(encoding="utf-8") if out.exists() else ""
-    if begin in old and end in old:
-        head, rest = old.split(begin, 1)
-        tail = rest.split(end, 1)[1].lstrip("\n")
-        new = head + text + ("\n" + tail if tail else "")
-    else:
-        new = old.rstrip("\n") + ("\n\n" if old else "") + text
-    out.write_text(new, encoding="utf-8")
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=7)
@@ -462,7 +450,7 @@ def main() -> None:
         text = render_peers(rows, pin_t, (load0, os.getloadavg()[0]), args.peers_repeat)
         text = text.replace("(crosscheck.ik.peers);", f"(crosscheck.ik.peers; torch on {TORCH_THREADS} thread);")
         print(text)
-        write_section(text, args.out, PEERS_BEGIN, PEERS_END)
+        write_section(text, PEERS_BEGIN, PEERS_END, args.out)
         return
     repeat = args.repeat
     load0 = os.getloadavg()[0]
@@ -479,7 +467,7 @@ def main() -> None:
     text = render(rows, batch, threads, pin_t, opw_batched, opw_single, one_call, (load0, load1), repeat, agree,
                   via_point)
     print(text)
-    write_section(text, args.out)
+    write_section(text, BEGIN, END, args.out)
 
 
 if __name__ == "__main__":

@@ -25,7 +25,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-OUT = Path(__file__).resolve().parent / "results.md"
+from results_md import OUT, write_section
 BEGIN, END = "<!-- bench_verify:begin -->", "<!-- bench_verify:end -->"
 CORPUS = Path("tests/data/public_robots")
 #: The descriptions timed (paths under the repository root, extra arguments).
@@ -102,17 +102,6 @@ def render(rows, corpus, load, repeat: int) -> str:
     return "\n".join(lines + ["", END]) + "\n"
 
 
-def write_section(text: str, out: Path = OUT) -> None:
-    """Replace this benchmark's marked section of `out` (append it if absent), keep the rest."""
-    old = out.read_text(encoding="utf-8") if out.exists() else ""
-    if BEGIN in old and END in old:
-        head, rest = old.split(BEGIN, 1)
-        new = head + text.rstrip("\n") + rest.split(END, 1)[1]
-    else:
-        new = old.rstrip("\n") + ("\n\n" if old else "") + text
-    out.write_text(new, encoding="utf-8")
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--repeat", type=int, default=3, help="runs per file (the median is shown)")
@@ -133,7 +122,7 @@ def main() -> None:
         corpus = (corpus_times(), jobs, corpus_report_s(jobs))
         print(f"corpus: {sum(x for _, x in corpus[0]):.0f} s in one process, {corpus[2]:.0f} s on {jobs}", file=sys.stderr)
     text = render(rows, corpus, (load0, os.getloadavg()[0]), args.repeat)
-    write_section(text, args.out)
+    write_section(text, BEGIN, END, args.out)
     print(text)
 
 

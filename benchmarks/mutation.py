@@ -872,6 +872,13 @@ def render(summary: Summary, command: str) -> str:
     return "\n".join(lines).rstrip() + "\n"
 
 
+def _saved_hand(saved: Path) -> tuple[list[tuple[HandMutant, str]], float]:
+    """The hand mutants' results of an earlier run (those still in HAND_MUTANTS) and its runtime [s]."""
+    data = json.loads(saved.read_text(encoding="utf-8"))
+    by_edit = {(hm.path, hm.old, hm.new): hm for hm in HAND_MUTANTS}
+    return [(by_edit[(p, o, n)], st) for p, o, n, st in data["results"] if (p, o, n) in by_edit], data["seconds"]
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--workdir", type=Path, default=ROOT / "build" / "mutmut")
@@ -909,11 +916,7 @@ def main(argv: list[str] | None = None) -> int:
     summary.mutants = read_results(work)
     saved = work / "hand-results.json"
     if not args.skip_hand:
-        known = None
-        if args.rerun_survivors and saved.exists():
-            by_edit = {(hm.path, hm.old, hm.new): hm for hm in HAND_MUTANTS}
-            known = {by_edit[(p, o, n)]: st for p, o, n, st in json.loads(saved.read_text(encoding="utf-8"))["results"]
-                     if (p, o, n) in by_edit}
+        known = dict(_saved_hand(saved)[0]) if args.rerun_survivors and saved.exists() else None
         start = time.monotonic()
         summary.hand = run_hand_mutants(work, config, files, known)
         summary.seconds_hand = time.monotonic() - start
@@ -921,10 +924,7 @@ def main(argv: list[str] | None = None) -> int:
                                      "results": [[hm.path, hm.old, hm.new, st] for hm, st in summary.hand]}),
                          encoding="utf-8")
     elif saved.exists():                                  # the hand mutants of an earlier run in this work dir
-        data = json.loads(saved.read_text(encoding="utf-8"))
-        by_edit = {(hm.path, hm.old, hm.new): hm for hm in HAND_MUTANTS}
-        summary.hand = [(by_edit[(p, o, n)], st) for p, o, n, st in data["results"] if (p, o, n) in by_edit]
-        summary.seconds_hand = data["seconds"]
+        summary.hand, summary.seconds_hand = _saved_hand(saved)
     command = "nice python benchmarks/mutation.py" + f" --max-children {args.max_children}" + (
         " --keep" if args.keep else "") + (" --rerun-survivors" if args.rerun_survivors else "")
     # --keep: mutmut re-ran only the mutants without a result; --rerun-survivors: the hand mutants that had survived
