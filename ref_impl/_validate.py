@@ -96,7 +96,7 @@ def real_array(x: Any, name: str, described: str) -> np.ndarray:
 
 def check_finite(arr: np.ndarray, name: str, unit: str = "") -> np.ndarray:
     """arr, or ValueError naming the argument and the index of its first NaN or ±inf."""
-    if not np.all(np.isfinite(arr)):
+    if not np.isfinite(arr).all():
         idx = first_index(~np.isfinite(arr))
         raise ValueError(f"{name} must be finite{f' [{unit}]' if unit else ''}, got {arr[idx]} at index {idx}")
     return arr

@@ -86,6 +86,8 @@ def _links(robot: Robot, q: Any, what: str) -> np.ndarray:
     require_robot(robot, what)
     q = as_joint_array(q)
     S, C = np.sin(q), np.cos(q)
+    if q.shape == (N_JOINTS,):
+        return _links_one(robot, S.tolist(), C.tolist())
     A = np.zeros(q.shape[:-1] + (N_JOINTS, 4, 4))
     A[..., :, 3, 3] = 1.0
     # A1: α1 = 90°, l1, λ1
@@ -121,6 +123,24 @@ def link_matrices_from_dh(robot: Robot, q: Any) -> np.ndarray:
     q = as_joint_array(q)
     t = robot.dh_table()
     return dh_transform(q + t["theta_offset"], t["d"], t["a"], t["cos_alpha"], t["sin_alpha"])
+
+
+def _links_one(robot: Robot, S: list[float], C: list[float]) -> np.ndarray:
+    """`_links` of one configuration from its sines and cosines: the same entries from the same
+    products, on floats (each step of Section 5's iteration; numpy's cost per assignment into a
+    (6, 4, 4) array is most of the time there).  (6, 4, 4)."""
+    l1, l2, l3, lam1, lam4, lam6 = robot.l1, robot.l2, robot.l3, robot.lambda1, robot.lambda4, robot.lambda6
+    S1, S2, S3, S4, S5, S6 = S
+    C1, C2, C3, C4, C5, C6 = C
+    bottom = [0.0, 0.0, 0.0, 1.0]
+    return np.array([
+        [[C1, 0.0, S1, l1 * C1], [S1, 0.0, -C1, l1 * S1], [0.0, 1.0, 0.0, lam1], bottom],    # A1
+        [[-S2, -C2, 0.0, -l2 * S2], [C2, -S2, 0.0, l2 * C2], [0.0, 0.0, 1.0, 0.0], bottom],  # A2
+        [[C3, 0.0, S3, l3 * C3], [S3, 0.0, -C3, l3 * S3], [0.0, 1.0, 0.0, 0.0], bottom],    # A3
+        [[C4, 0.0, -S4, 0.0], [S4, 0.0, C4, 0.0], [0.0, -1.0, 0.0, lam4], bottom],          # A4
+        [[C5, 0.0, S5, 0.0], [S5, 0.0, -C5, 0.0], [0.0, 1.0, 0.0, 0.0], bottom],            # A5
+        [[C6, -S6, 0.0, 0.0], [S6, C6, 0.0, 0.0], [0.0, 0.0, 1.0, lam6], bottom],           # A6
+    ])
 
 
 def gripper_matrix(robot: Robot) -> np.ndarray:

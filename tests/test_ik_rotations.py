@@ -7,6 +7,7 @@ import pytest
 
 import ref_impl as ri
 from ref_impl import ik
+from ref_impl.ik import rotations
 from ref_impl.tolerances import CHAIN_REL, EPS, FK_ROT_ATOL, fk_atol_mm
 
 from helpers import broken_pose, random_q, worst
@@ -46,6 +47,19 @@ def test_rotation_log_is_the_rotation_vector(u, t):
     axis_tol = 16 * EPS if t < math.pi - 0.01 else 4 * math.sqrt(EPS)
     assert np.abs(w / np.linalg.norm(w) - u).max() <= axis_tol, (w / np.linalg.norm(w), u)
     assert np.abs(ik.rotation_exp(w) - _exp(u, t)).max() <= 16 * CHAIN_REL
+
+
+def test_one_rotation_gives_the_bits_of_a_batch(rng):
+    """A single rotation's log is taken on floats (away from π), a batch's on arrays: the same bits,
+    at the identity, at small and large angles and next to π."""
+    w = rng.normal(size=(400, 3))
+    angle = np.concatenate([rng.uniform(0, math.pi, 250), rng.uniform(0, 1e-7, 50), math.pi - rng.uniform(0, 1e-3, 50),
+                            np.zeros(50)])
+    R = ik.rotation_exp(w / np.linalg.norm(w, axis=1)[:, None] * angle[:, None])
+    R[-10:] = np.eye(3)
+    batch = rotations.rotation_log_unchecked(R)
+    for k in range(len(R)):
+        assert np.array_equal(rotations.rotation_log_unchecked(R[k]).view(np.uint64), batch[k].view(np.uint64)), k
 
 
 def test_rotation_log_of_the_identity_and_of_pi():

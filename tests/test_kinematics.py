@@ -91,6 +91,20 @@ def test_batched_shapes(robot):
     assert ri.forward_kinematics(robot, np.zeros(6)).shape == (4, 4)
 
 
+def test_one_configuration_gives_the_bits_of_a_batch(robot, rng):
+    """A single configuration's links are built on floats, a batch's on arrays: the same bits, signs
+    of zero too, and so the same chain."""
+    q = random_q(rng, robot, 60).reshape(3, 20, 6)
+    q[0, :, 4] = 0.0                                                  # exact zeros in A5
+    q[1, :, 1] = -0.0
+    A, T = ri.link_matrices(robot, q), ri.forward_kinematics(robot, q)
+    for idx in np.ndindex(3, 20):
+        assert np.array_equal(A[idx].view(np.uint64), ri.link_matrices(robot, q[idx]).view(np.uint64))
+        one = ri.forward_kinematics(robot, q[idx])
+        assert np.array_equal(one.view(np.uint64), ri.forward_kinematics(robot, q[idx][None])[0].view(np.uint64))
+        assert np.abs(one - T[idx]).max() <= fk_atol_mm(robot)
+
+
 @pytest.mark.parametrize("i, exc", [(0, ValueError), (7, ValueError), (1.0, TypeError), (True, TypeError)])
 def test_partial_chain_rejects_bad_index(i, exc):
     with pytest.raises(exc, match="i must be"):

@@ -105,7 +105,7 @@ def solve(robot: Robot, theta_start: np.ndarray, poses: np.ndarray, method: Meth
             except np.linalg.LinAlgError as exc:
                 state, detail = Status.SINGULAR, singular_message(robot, theta, str(exc))
                 break
-            big = float(np.max(np.abs(dtheta))) if np.all(np.isfinite(dtheta)) else math.inf
+            big = float(np.max(np.abs(dtheta))) if np.isfinite(dtheta).all() else math.inf
             if not big <= options.max_step:
                 state, detail = Status.DIVERGED, diverged_message(big, options.max_step)
                 break

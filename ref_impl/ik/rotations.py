@@ -17,6 +17,10 @@ from ..tolerances import ROTATION_LOG_NEAR_PI_COS
 
 def rotation_log_unchecked(R: np.ndarray) -> np.ndarray:
     """`rotation_log` of R (..., 3, 3) known to be rotations."""
+    if R.shape == (3, 3):
+        out = _rotation_log_one(R)
+        if out is not None:
+            return out
     w = 0.5 * np.stack([R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0], R[..., 1, 0] - R[..., 0, 1]], -1)
     s = np.linalg.norm(w, axis=-1)
     cos = np.clip((np.trace(R, axis1=-2, axis2=-1) - 1) / 2, -1.0, 1.0)   # |cos| ≤ 1 up to rounding
@@ -34,6 +38,19 @@ def rotation_log_unchecked(R: np.ndarray) -> np.ndarray:
         axis *= np.where(np.sum(axis * w[near_pi], -1, keepdims=True) < 0, -1.0, 1.0)
         out[near_pi] = axis * angle[near_pi][..., None]
     return out
+
+
+def _rotation_log_one(R: np.ndarray) -> np.ndarray | None:
+    """`rotation_log_unchecked` of one rotation (3, 3) away from π, None near it: the same operations
+    on the same values (numpy's norm, trace and arctan2, the others on floats) without the cost of
+    numpy's stacking, masks and error states on one sample (each step of Section 5's iteration)."""
+    r = R.tolist()
+    w = np.array([0.5 * (r[2][1] - r[1][2]), 0.5 * (r[0][2] - r[2][0]), 0.5 * (r[1][0] - r[0][1])])
+    cos = min(max((float(np.trace(R)) - 1) / 2, -1.0), 1.0)
+    if cos < ROTATION_LOG_NEAR_PI_COS:
+        return None
+    s = np.linalg.norm(w, axis=-1)
+    return w * (np.arctan2(s, cos) / s if s > 0 else 1.0)
 
 
 def rotation_log(R: Any) -> np.ndarray:
