@@ -57,6 +57,7 @@ def test_one_rotation_gives_the_bits_of_a_batch(rng):
                             np.zeros(50)])
     R = ik.rotation_exp(w / np.linalg.norm(w, axis=1)[:, None] * angle[:, None])
     R[-10:] = np.eye(3)
+    R[-1, :2, :2] = [[1 + EPS, -1e-9], [1e-9, 1 + EPS]]               # trace 3 + 2·EPS: cos clipped to 1
     batch = rotations.rotation_log_unchecked(R)
     for k in range(len(R)):
         assert np.array_equal(rotations.rotation_log_unchecked(R[k]).view(np.uint64), batch[k].view(np.uint64)), k

@@ -46,9 +46,10 @@ def _rotation_log_one(R: np.ndarray) -> np.ndarray | None:
     numpy's stacking, masks and error states on one sample (each step of Section 5's iteration)."""
     r = R.tolist()
     w = np.array([0.5 * (r[2][1] - r[1][2]), 0.5 * (r[0][2] - r[2][0]), 0.5 * (r[1][0] - r[0][1])])
-    cos = min(max((float(np.trace(R)) - 1) / 2, -1.0), 1.0)
-    if cos < ROTATION_LOG_NEAR_PI_COS:
+    cos = (float(np.trace(R)) - 1) / 2
+    if cos < ROTATION_LOG_NEAR_PI_COS:           # below −1 by rounding too: the batch's branch at π
         return None
+    cos = min(cos, 1.0)                            # above 1 by rounding, as the batch clips it
     s = np.linalg.norm(w, axis=-1)
     return w * (np.arctan2(s, cos) / s if s > 0 else 1.0)
 
