@@ -16,13 +16,14 @@ import pytest
 import rtbdata
 
 from crosscheck.compare import arms
+from crosscheck.failures import Failure
 from crosscheck import urdf as ur, verify as vf
 from crosscheck.urdf import urdf_from_robot
 from crosscheck.libraries import pinocchio as pa
 from crosscheck.tolerances import float64_bounds
 import ref_impl as ri
 from ref_impl import robots as rb
-from ref_impl.tolerances import CHAIN_REL, FK_ROT_ATOL, fk_atol_mm, jacobian_atol, root_atol_rad
+from ref_impl.tolerances import CHAIN_REL, FK_ROT_ATOL, RANK_RTOL, fk_atol_mm, jacobian_atol, root_atol_rad
 from crosscheck.defaults import DEFAULT_SEED
 
 SEED = DEFAULT_SEED
@@ -1011,3 +1012,86 @@ def test_the_report_shows_the_pose_witnesses_and_the_loci_evidence_each_check_me
         assert line == f"| {locus} | yes | {q} | {ratio} | {entry['nearest_random_sample']:.3g} |"
     figures = rv.draw_figures(vf.VerifyResult(src, info, fit, (pose, loci), 20, SEED), tmp_path)
     assert list(figures.values()) == ["sign_map.png"] and (tmp_path / "sign_map.png").stat().st_size > 10_000
+
+
+# -- the loci check: each locus witnessed rank-deficient, or why not ---------------------------------
+
+#: A catalogue robot that reaches every locus within its limits.
+KR16 = ri.robots.catalogue()["kuka_kr16_2"]
+
+
+def _loci(robot, libraries, monkeypatch=None, witnesses=None, reach=None):
+    """loci_check of `robot` on 30 seeded samples, its witnesses or reachability replaced if given."""
+    if witnesses is not None:
+        monkeypatch.setattr(vf.checks, "locus_witnesses", lambda r: witnesses)
+    if reach is not None:
+        monkeypatch.setattr(vf.checks.ri, "locus_reachability", lambda r: reach)
+    lim = robot.limits_array
+    q = np.random.default_rng(SEED).uniform(lim[:, 0], lim[:, 1], (30, 6))
+    return vf.checks.loci_check(robot, q, libraries), q
+
+
+def test_the_loci_check_witnesses_each_locus_by_each_library_with_a_jacobian():
+    """On KR 16-2 every locus is reachable: each witness within the limits, σmin/σmax of each library's
+    dimensionless ⁶J₆ there (OPW, FK only, skipped whatever its place), the nearest random sample per locus."""
+    robot = KR16
+    check, q = _loci(robot, ("opw", "pinocchio", "rtb"))
+    witnesses = vf.checks.locus_witnesses(robot)
+    nearest = np.abs(ri.singular_distances(robot, q)).min(axis=0)
+    assert (check.name, check.verdict, check.compared, check.failures) == ("loci", vf.checks.Verdict.AGREES, 6, ())
+    assert check.summary == ("reachable within the limits: wrist, elbow, shoulder; each witnessed rank-deficient by "
+                             "2 libraries with a Jacobian (pinocchio, rtb)")
+    for k, locus in enumerate(("wrist", "elbow", "shoulder")):
+        entry = check.figures[locus]
+        assert entry["reachable"] is True and entry["nearest_random_sample"] == float(nearest[k])
+        assert entry["witness"] == witnesses[locus].tolist()
+        assert list(entry["sigma_ratio"]) == ["pinocchio", "rtb"]
+        for name, ratio in entry["sigma_ratio"].items():
+            J = vf.checks.lib.get(name).reference_provider(robot).jacobian(witnesses[locus][None])
+            sv = np.linalg.svd(ri.dimensionless_jacobian(robot, J), compute_uv=False)[0]
+            assert ratio == float(sv[-1] / sv[0]) and ratio <= RANK_RTOL
+
+
+def test_the_loci_check_uses_every_installed_library_when_none_is_named():
+    check, _ = _loci(KR16, None)
+    with_jacobian = [n for n in vf.checks.lib.available()
+                     if vf.checks.lib.get(n).reference_provider(KR16).jacobian is not None]
+    assert check.compared == 3 * len(with_jacobian) and check.summary.endswith(f"({', '.join(sorted(with_jacobian))})")
+
+
+def test_the_loci_check_fails_a_reachable_locus_without_witness_a_witness_outside_and_a_full_rank(monkeypatch):
+    robot = KR16
+    real = vf.checks.locus_witnesses(robot)
+    outside = real["elbow"].copy()
+    outside[0] = robot.limits_array[0, 1] + 0.5                     # joint 1 beyond its upper limit
+    off = np.array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6])                  # on no locus: full rank
+    check, _ = _loci(robot, ("pinocchio",), monkeypatch, {"wrist": None, "elbow": outside, "shoulder": off})
+    full = check.figures["shoulder"]["sigma_ratio"]["pinocchio"]
+    expected = (
+        Failure("reachable, but no configuration on it within the limits was found", "loci: wrist"),
+        Failure(f"witness {np.round(outside, 6).tolist()} outside the limits", "loci: elbow"),
+        Failure(f"pinocchio's ⁶J₆ has full rank at the witness (σmin/σmax = {full:.3g})", "loci: shoulder", full,
+                RANK_RTOL),
+    )
+    assert full > RANK_RTOL and check.verdict is vf.checks.Verdict.DISAGREES and check.compared == 2
+    assert check.failures == expected and check.summary == "; ".join(str(f) for f in expected)
+    assert "witness" not in check.figures["wrist"] and check.figures["elbow"]["witness"] == outside.tolist()
+
+
+def test_a_ratio_at_the_rank_bound_counts_as_rank_deficient(monkeypatch):
+    """σmin/σmax ≤ RANK_RTOL is rank-deficient: a witness whose ratio is the bound itself passes."""
+    check, _ = _loci(KR16, ("pinocchio",))
+    at = check.figures["elbow"]["sigma_ratio"]["pinocchio"]
+    monkeypatch.setattr(vf.checks, "RANK_RTOL", at)
+    again, _ = _loci(KR16, ("pinocchio",))
+    assert not [f for f in again.failures if f.where == "loci: elbow"]
+
+
+def test_no_locus_within_the_limits_leaves_the_loci_check_not_judged(monkeypatch):
+    reach = ri.locus_reachability(KR16)
+    unreachable = {k: dict(v, reachable=False) for k, v in reach.items()}
+    check, _ = _loci(KR16, ("pinocchio",), monkeypatch, reach=unreachable)
+    assert (check.name, check.verdict, check.compared) == ("loci", vf.checks.Verdict.NOT_JUDGED, 0)
+    assert check.reason == "no singular locus lies within the limits: there is no rank deficiency to witness"
+    assert [check.figures[x]["reachable"] for x in ("wrist", "elbow", "shoulder")] == [False] * 3
+    assert all("witness" not in check.figures[x] for x in ("wrist", "elbow", "shoulder"))

@@ -355,7 +355,7 @@ def loci_check(robot: ri.Robot, q_random: np.ndarray, libraries: Sequence[str] |
         figures[locus] = entry
     reachable = [x for x in ("wrist", "elbow", "shoulder") if figures[x]["reachable"]]
     with_jacobian = sorted({n for x in reachable if figures[x].get("sigma_ratio") for n in figures[x]["sigma_ratio"]})
-    summary = (f"reachable within the limits: {', '.join(reachable) or 'none'}; each witnessed rank-deficient by "
+    summary = (f"reachable within the limits: {', '.join(reachable)}; each witnessed rank-deficient by "
                f"{len(with_jacobian)} libraries with a Jacobian ({', '.join(with_jacobian)})"
                if not failures else "; ".join(str(f) for f in failures))
     if not reachable and not failures:
