@@ -108,6 +108,47 @@ def pytest_collection_modifyitems(config, items):
         _fastest_files_first(items)
 
 
+#: While mutmut records which tests reach which function (MUTANT_UNDER_TEST=stats): per fixture shared
+#: by several tests (scope module, class, package or session), the functions its setup reached.
+_SHARED_REACH: dict = {}
+
+
+def _recording() -> bool:
+    return os.environ.get("MUTANT_UNDER_TEST") == "stats"
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_fixture_setup(fixturedef, request):
+    """mutmut gives a test the functions reached during its own setup, call and teardown, so what a
+    shared fixture's setup reaches counts for the first test that uses it only, and a mutant of a
+    function that only such a fixture calls would run that one test.  Recorded here per fixture and
+    given to every test that uses it (`pytest_runtest_teardown`)."""
+    if not _recording() or fixturedef.scope == "function":
+        yield
+        return
+    from mutmut.state import state
+    reached = state()._stats
+    before = set(reached)
+    reached.clear()
+    try:
+        yield
+    finally:
+        _SHARED_REACH[fixturedef] = set(reached)
+        reached.update(before)
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_runtest_teardown(item, nextitem):
+    """Before mutmut files this test's functions (`pytest_fixture_setup`): add those its shared fixtures reached."""
+    if not _recording() or not _SHARED_REACH:
+        return
+    from mutmut.state import state
+    info = getattr(item, "_fixtureinfo", None)
+    for defs in (info.name2fixturedefs.values() if info is not None else ()):
+        if defs and defs[-1] in _SHARED_REACH:
+            state()._stats.update(_SHARED_REACH[defs[-1]])
+
+
 #: mutmut's record of the clean run (test → seconds), in the directory it runs each mutant's tests from.
 MUTMUT_STATS = "mutmut-stats.json"
 
