@@ -480,6 +480,31 @@ def test_verify_argument_types():
 
 # -- the CLI, the JSON and the report ---------------------------------------------------------------
 
+def test_the_help_names_every_option_and_states_the_defaults_the_command_uses(monkeypatch):
+    """`crosscheck verify --help`: each option with its metavar, and the defaults it states are those
+    the parser gives and the command runs with (n, its bound, the seed, an OPW file's ±200°)."""
+    monkeypatch.setenv("COLUMNS", "400")                      # one line per option: nothing wrapped
+    parser = vf.add_arguments(argparse.ArgumentParser(prog="crosscheck verify"))
+    text = parser.format_help()
+    for usage in ("PATH", "--tip TIP", "--base BASE", "--n N", "--seed SEED", "--out OUT", "--json",
+                  "--xacro-arg NAME:=VALUE", "--package-path DIR", "--allow-env NAME", "--limits FILE",
+                  "--libraries LIBRARIES"):
+        assert f" {usage}" in text, usage
+    assert f"random configurations (default {vf.DEFAULT_N}, at most {vf.MAX_N})" in text
+    assert f"seed (default {DEFAULT_SEED})" in text
+    assert f"default ±{math.degrees(vf.chain.OPW_DEFAULT_LIMIT_RAD):g}° each" in text
+    args = parser.parse_args(["robot.urdf"])
+    assert vars(args) == {"path": "robot.urdf", "tip": None, "base": None, "n": vf.DEFAULT_N, "seed": DEFAULT_SEED,
+                          "out": None, "json": False, "xacro_args": [], "package_paths": [], "allow_env": [],
+                          "limits": None, "libraries": None}
+    repeated = parser.parse_args(["r.xacro", "--xacro-arg", "a:=1", "--xacro-arg", "b:=2", "--package-path", "p",
+                                  "--package-path", "q", "--allow-env", "HOME", "--allow-env", "USER",
+                                  "--libraries", "pinocchio, rtb", "--limits", "l.yaml", "--out", "o"])
+    assert (repeated.xacro_args, repeated.package_paths, repeated.allow_env) == (
+        ["a:=1", "b:=2"], [Path("p"), Path("q")], ["HOME", "USER"])
+    assert (repeated.libraries, repeated.limits, repeated.out) == (("pinocchio", "rtb"), Path("l.yaml"), Path("o"))
+
+
 @pytest.fixture(scope="module")
 def kr6_json(tmp_path_factory):
     out = tmp_path_factory.mktemp("verify")
