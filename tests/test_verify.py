@@ -1120,3 +1120,50 @@ def test_no_locus_within_the_limits_leaves_the_loci_check_not_judged(monkeypatch
     assert check.reason == "no singular locus lies within the limits: there is no rank deficiency to witness"
     assert [check.figures[x]["reachable"] for x in ("wrist", "elbow", "shoulder")] == [False] * 3
     assert all("witness" not in check.figures[x] for x in ("wrist", "elbow", "shoulder"))
+
+
+# -- what `crosscheck verify` prints ----------------------------------------------------------------
+
+def _renamed(urdf: str, name: str) -> str:
+    return re.sub(r'<robot\s+name="[^"]*"', f'<robot name="{name}"', urdf, count=1)
+
+
+def test_the_text_output_names_the_file_its_joints_the_model_each_check_and_the_report(tmp_path, kr6_urdf):
+    from crosscheck.verify.command import summary_lines
+    path = write(tmp_path, "kr6.urdf", kr6_urdf)
+    src = vf.load(path)
+    info, fit = vf.classify_source(src)
+    checks = (vf.Check("pose", vf.Verdict.AGREES, 3, "within its bounds"),
+              vf.Check("ik", vf.Verdict.NOT_JUDGED, 0, "no LIN fits", reason="no LIN fits"))
+    result = vf.VerifyResult(src, info, fit, checks, 20, SEED)
+    r = fit.robot
+    assert len(info.joint_names) == 6 and src.path is not None
+    assert summary_lines(result, tmp_path / "rep") == [
+        f"{src.name} (URDF {src.path}): joints {', '.join(info.joint_names)}",
+        f"{result.family_verdict}: l1 = {r.l1:.6g}, l2 = {r.l2:.6g}, l3 = {r.l3:.6g}, lambda1 = {r.lambda1:.6g}, "
+        f"lambda4 = {r.lambda4:.6g}, lambda6 = {r.lambda6:.6g} mm",
+        "  pose       agrees      within its bounds",
+        "  ik         not judged  no LIN fits",
+        f"report: {tmp_path / 'rep'}"]
+
+
+def test_the_text_output_cuts_a_long_name_and_a_long_joint_list_and_names_text_given_as_such(tmp_path, kr6_urdf):
+    from crosscheck.limits import NAME_CHARS, NAMES_SHOWN
+    from crosscheck.verify.command import _joints, summary_lines
+    for length, shown in ((NAME_CHARS, "r" * NAME_CHARS), (NAME_CHARS + 1, "r" * (NAME_CHARS - 1) + "…")):
+        src = vf.load(_renamed(kr6_urdf, "r" * length))                    # text: no path
+        info, fit = vf.classify_source(src)
+        first = summary_lines(vf.VerifyResult(src, info, fit, (), 20, SEED), None)[0]
+        assert first == f"{shown} (URDF): joints {', '.join(info.joint_names)}", length
+    names = [f"j{i}" for i in range(NAMES_SHOWN + 1)]
+    assert _joints(names[:NAMES_SHOWN]) == ", ".join(names[:NAMES_SHOWN])
+    assert _joints(names) == ", ".join(names[:NAMES_SHOWN]) + f", … ({NAMES_SHOWN + 1} in all)"
+
+
+def test_the_text_output_of_a_robot_outside_the_family_gives_each_reason():
+    from crosscheck.verify.command import summary_lines
+    src = vf.load(KUKA / "kuka_kr210/urdf/kr210l150.xacro")           # a lateral offset
+    info, fit = vf.classify_source(src)
+    lines = summary_lines(vf.VerifyResult(src, info, fit, (), 20, SEED), None)
+    assert not fit.in_family and fit.reasons
+    assert lines[1:] == ["not in the paper's family:"] + [f"  - {reason}" for reason in fit.reasons]
