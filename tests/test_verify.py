@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import importlib
 import io
 import json
 import math
@@ -1167,3 +1168,82 @@ def test_the_text_output_of_a_robot_outside_the_family_gives_each_reason():
     lines = summary_lines(vf.VerifyResult(src, info, fit, (), 20, SEED), None)
     assert not fit.in_family and fit.reasons
     assert lines[1:] == ["not in the paper's family:"] + [f"  - {reason}" for reason in fit.reasons]
+
+
+def test_the_command_passes_each_option_to_the_step_that_reads_it_and_prints_its_json(tmp_path, monkeypatch,
+                                                                                         capsys):
+    """`crosscheck verify` = check_arguments → load → classify_source → the report folder (in the
+    family, before any check) → run_checks → write_report; with --json, one JSON object (the result's,
+    its report's path added, non-ASCII as written) on stdout, each failure as FAILED on stderr."""
+    cm = importlib.import_module("crosscheck.verify.command")       # the package exports the function
+    seen = {}
+    failed = Failure("tip pose off", "pose: pinocchio")
+
+    def checks(source, info, fit, n, seed, libraries):
+        seen.update(source=source, info=info, n=n, seed=seed, libraries=libraries)
+        check = vf.Check("pose", vf.Verdict.DISAGREES, 4, "θ' off", failures=(failed,))
+        return vf.VerifyResult(source, info, fit, (check,), n, seed)
+
+    def report(result, folder):
+        seen["folder"] = folder
+        return folder / "verify.md"
+
+    monkeypatch.setattr(cm, "run_checks", checks)
+    monkeypatch.setattr(cm, "write_report", report)
+    opw = write(tmp_path, "opw_parameters_kr6r700sixx.yaml", KR6_OPW)
+    limits = write(tmp_path, "lim.yaml", KR6_LIMITS)
+    parser = vf.add_arguments(argparse.ArgumentParser(prog="crosscheck verify"))
+    args = parser.parse_args([str(opw), "--n", "7", "--seed", "3", "--libraries", "pinocchio", "--limits", str(limits),
+                              "--out", str(tmp_path / "rep"), "--json"])
+    assert cm.command(args) == int(vf.Status.DISAGREES)
+    out, err = capsys.readouterr()
+    assert (seen["n"], seen["seed"], seen["libraries"]) == (7, 3, ("pinocchio",)) and seen["folder"] == tmp_path / "rep"
+    assert np.allclose(np.degrees(seen["info"].upper), [170, 45, 156, 185, 120, 350])          # the limits file's
+    obj = json.loads(out)
+    assert out.count("\n") == 1 and "θ' off" in out                                            # ensure_ascii=False
+    expected = checks(seen["source"], seen["info"], vf.classify_source(seen["source"])[1], 7, 3, None).to_json()
+    assert obj == dict(expected, report=str(tmp_path / "rep" / "verify.md"))
+    assert err == f"FAILED {failed}\n"
+
+
+def test_the_command_reads_tip_base_xacro_arguments_packages_and_environment_names(tmp_path, kr6_urdf, monkeypatch):
+    cm = importlib.import_module("crosscheck.verify.command")       # the package exports the function
+    seen = {}
+
+    def checks(source, info, fit, n, seed, libraries):
+        seen.update(source=source, info=info)
+        return vf.VerifyResult(source, info, fit, (vf.Check("pose", vf.Verdict.AGREES, 1, "ok"),), n, seed)
+
+    monkeypatch.setattr(cm, "run_checks", checks)
+    monkeypatch.setattr(cm, "write_report", lambda result, folder: folder / "verify.md")
+    pkg = tmp_path / "packages" / "bot_support"
+    (pkg / "urdf").mkdir(parents=True)
+    (pkg / "package.xml").write_text("<package><name>bot_support</name></package>", encoding="utf-8")
+    body = kr6_urdf[kr6_urdf.index(">", kr6_urdf.index("<robot")) + 1: kr6_urdf.rindex("</robot>")]
+    world = ('<link name="world"/><joint name="world_joint" type="fixed"><parent link="world"/>'
+             '<child link="base_link"/><origin xyz="0 0 0.5"/></joint>')
+    xmlns = 'xmlns:xacro="http://www.ros.org/wiki/xacro"'
+    (pkg / "urdf" / "body.xacro").write_text(f"<robot {xmlns}>{world}{body}</robot>", encoding="utf-8")
+    top = write(tmp_path, "top.xacro", '<robot name="$(arg name)_$(env VERIFY_TEST_NAME)" '
+                'xmlns:xacro="http://www.ros.org/wiki/xacro"><xacro:arg name="name" default="none"/>'
+                '<xacro:include filename="$(find bot_support)/urdf/body.xacro"/></robot>')
+    monkeypatch.setenv("VERIFY_TEST_NAME", "env")
+    code, out, err = run_cli([str(top), "--tip", "link_6", "--base", "base_link", "--xacro-arg", "name:=kr6",
+                              "--package-path", str(tmp_path / "packages"), "--allow-env", "VERIFY_TEST_NAME",
+                              "--out", str(tmp_path / "rep")])
+    assert code == 0 and err == "" and out.splitlines()[-1] == f"report: {tmp_path / 'rep' / 'verify.md'}"
+    assert seen["source"].name == "kr6_env" and (seen["info"].base, seen["info"].tip) == ("base_link", "link_6")
+
+
+def test_the_command_names_each_reason_of_a_robot_outside_the_family_on_stderr_with_json_only(monkeypatch, capsys):
+    cm = importlib.import_module("crosscheck.verify.command")       # the package exports the function
+    path = str(KUKA / "kuka_kr210/urdf/kr210l150.xacro")
+    reason = "lateral offset 0.976 mm between the J1–J2 plane and the wrist centre"
+    monkeypatch.setattr(cm, "prepare_report_dir", lambda *a: pytest.fail("no report folder outside the family"))
+    for argv, stderr in (([path, "--json"], f"not in the family: {reason}\n"), ([path], "")):
+        code, out, err = run_cli(argv)
+        assert (code, err) == (int(vf.Status.OUT_OF_FAMILY), stderr)
+        if "--json" in argv:
+            assert json.loads(out)["report"] is None and json.loads(out)["reasons"] == [reason]
+        else:
+            assert out.splitlines()[1:] == ["not in the paper's family:", f"  - {reason}"]
