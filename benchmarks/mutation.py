@@ -599,6 +599,10 @@ VERDICTS: dict[str, str] = {
     "crosscheck.render.verify.x_draw_figures: cross = next((c.data for c in result.checks if c.name == \"crosscheck\" or c.data is not None), None)":
         "equivalent: the checks run in the order pose, crosscheck, proofs, loci, ik (run_checks) and the pose "
         "check carries no data, so the first check with data is the crosscheck's",
+    # crosscheck.verify.command
+    'crosscheck.verify.command.x_command: out = sys.stdout if (stdout is None) and False else stdout':
+        'equivalent: print(file=None) writes to sys.stdout, which the unmutated line picks for stdout=None '
+        '(not so for stderr: print(file=None) would write there to stdout, and the tests catch it)',
     # crosscheck.verify.chain
     'crosscheck.verify.chain.x__bound: return 0.0 if (value is None) and False else value':
         'equivalent: a moving joint reaching this line has its bound (a revolute joint without both is refused before, a continuous one without both returns CONTINUOUS_RANGE_RAD above)',
