@@ -1247,3 +1247,73 @@ def test_the_command_names_each_reason_of_a_robot_outside_the_family_on_stderr_w
             assert json.loads(out)["report"] is None and json.loads(out)["reasons"] == [reason]
         else:
             assert out.splitlines()[1:] == ["not in the paper's family:", f"  - {reason}"]
+
+
+def test_run_checks_runs_each_check_in_order_with_its_arguments_each_a_named_step(tmp_path, kr6_urdf, monkeypatch):
+    """pose, crosscheck, proofs, loci, ik, each with what it reads (n, a generator seeded with the seed,
+    the libraries, the robot; loci the seed's own uniform samples), each a progress step named after the
+    robot (cut at NAME_CHARS) with its verdict; outside the family none runs."""
+    import contextlib
+    from crosscheck import progress
+    from crosscheck.compare import samples as smp
+    from crosscheck.limits import NAME_CHARS
+    calls, steps = [], []
+
+    def fake(name):
+        def run(*args):
+            calls.append((name, args))
+            if name == "pose":
+                calls.append(("draw", args[4].random()))
+            return vf.Check(name, vf.Verdict.AGREES, 1, f"{name} ok")
+        return run
+
+    for name in ("pose", "crosscheck", "proofs", "loci", "ik"):
+        monkeypatch.setattr(vf.run, f"{name}_check", fake(name))
+
+    @contextlib.contextmanager
+    def step(what):
+        s = type("S", (), {"verdict": None})()
+        yield s
+        steps.append((what, s.verdict))
+
+    monkeypatch.setattr(progress, "step", step)
+    for length, shown in ((NAME_CHARS, "r" * NAME_CHARS), (NAME_CHARS + 1, "r" * (NAME_CHARS - 1) + "…")):
+        calls.clear(), steps.clear()
+        src = vf.load(_renamed(kr6_urdf, "r" * length))
+        info, fit = vf.classify_source(src)
+        result = vf.run_checks(src, info, fit, 17, 5, ("pinocchio",))
+        robot = fit.robot
+        assert [c.name for c in result.checks] == ["pose", "crosscheck", "proofs", "loci", "ik"]
+        assert (result.n, result.seed) == (17, 5)
+        assert steps == [(f"verify {shown}: {n}", f"agrees: {n} ok") for n in ("pose", "crosscheck", "proofs", "loci", "ik")]
+        (_, pose), (_, draw), (_, cross), (_, proofs), (_, loci), (_, ik) = calls
+        assert pose[:4] == (src, info, fit, 17) and pose[5] == ("pinocchio",)
+        assert draw == np.random.default_rng(5).random()
+        assert cross == (robot, 17, 5, ("pinocchio",)) and proofs == (robot,) and ik == (robot,)
+        assert loci[0] is robot and loci[2] == ("pinocchio",)
+        assert np.array_equal(loci[1], smp.uniform_within_limits(robot, 17, np.random.default_rng(5)))
+    calls.clear()
+    src = vf.load(KUKA / "kuka_kr210/urdf/kr210l150.xacro")
+    info, fit = vf.classify_source(src)
+    outside = vf.run_checks(src, info, fit, 17, 5, None)
+    assert (outside.checks, outside.n, outside.seed, calls) == ((), 17, 5, [])
+
+
+@pytest.mark.parametrize("n, seed, error, message", [
+    (0, 0, ValueError, "n must be in [1, 5000], got 0"), (5001, 0, ValueError, "n must be in [1, 5000], got 5001"),
+    (1, -1, ValueError, "seed must be in [0, ∞], got -1"), (True, 0, TypeError, "n must be an int, got bool True"),
+    (1.0, 0, TypeError, "n must be an int, got float 1.0")])
+def test_check_arguments_refuses_n_and_seed_outside_their_ranges_by_their_messages(n, seed, error, message):
+    with pytest.raises(error) as exc:
+        vf.run.check_arguments(n, seed, None, None, None)
+    assert str(exc.value) == message
+
+
+def test_check_arguments_takes_the_ends_of_the_ranges_and_names_a_bad_tip_or_base():
+    assert vf.run.check_arguments(1, 0, "a", "b", None) == (1, 0, None)
+    assert vf.run.check_arguments(vf.MAX_N, 0, None, None, ["rtb"]) == (vf.MAX_N, 0, ("rtb",))
+    for tip, base, message in ((3, None, "tip must be a link name (str) or None, got int 3"),
+                               (None, b"x", "base must be a link name (str) or None, got bytes b'x'")):
+        with pytest.raises(TypeError) as exc:
+            vf.run.check_arguments(1, 0, tip, base, None)
+        assert str(exc.value) == message
