@@ -137,16 +137,41 @@ def pytest_fixture_setup(fixturedef, request):
         reached.update(before)
 
 
-@pytest.hookimpl(tryfirst=True)
-def pytest_runtest_teardown(item, nextitem):
-    """Before mutmut files this test's functions (`pytest_fixture_setup`): add those its shared fixtures reached."""
-    if not _recording() or not _SHARED_REACH:
+#: The same per test module, for what importing it reached (module-level data such as the corpus's entries).
+_IMPORT_REACH: dict[str, set] = {}
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_make_collect_report(collector):
+    """What importing a test module reaches would count for the first test of the session only (mutmut
+    clears its record at each test's teardown): recorded here and given to each test of the module."""
+    if not _recording() or not isinstance(collector, pytest.Module):
+        yield
         return
     from mutmut.state import state
+    reached = state()._stats
+    before = set(reached)
+    reached.clear()
+    try:
+        yield
+    finally:
+        _IMPORT_REACH[collector.nodeid] = set(reached)
+        reached.update(before)
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_runtest_teardown(item, nextitem):
+    """Before mutmut files this test's functions: add those its shared fixtures' setup
+    (`pytest_fixture_setup`) and its module's import (`pytest_make_collect_report`) reached."""
+    if not _recording():
+        return
+    from mutmut.state import state
+    reached = state()._stats
+    reached.update(_IMPORT_REACH.get(item.nodeid.split("::")[0], ()))
     info = getattr(item, "_fixtureinfo", None)
     for defs in (info.name2fixturedefs.values() if info is not None else ()):
         if defs and defs[-1] in _SHARED_REACH:
-            state()._stats.update(_SHARED_REACH[defs[-1]])
+            reached.update(_SHARED_REACH[defs[-1]])
 
 
 #: mutmut's record of the clean run (test → seconds), in the directory it runs each mutant's tests from.
