@@ -403,6 +403,58 @@ def test_malformed_opw_files_exit_2(tmp_path, text, message):
     assert code == 2 and message in err and err.count("\n") == 1 and "Traceback" not in err
 
 
+def _indented(text: str, levels: int) -> str:
+    """text nested `levels` mappings deep (keys k0, k1, …)."""
+    for i in reversed(range(levels)):
+        text = f"k{i}:\n" + "".join("  " + line + "\n" for line in text.splitlines())
+    return text
+
+
+def test_an_opw_block_is_found_three_levels_down_and_no_deeper():
+    assert vf.read_opw_yaml(_indented(KR6_OPW, 3)).c3 == 0.365
+    with pytest.raises(vf.VerifyInputError) as exc:
+        vf.read_opw_yaml(_indented(KR6_OPW, 4), label="deep.yaml")
+    assert str(exc.value) == "deep.yaml: no opw_kinematics_geometric_parameters in the file"
+
+
+def test_an_opw_file_without_offsets_or_signs_reads_zeros_and_ones_and_keeps_its_name_and_label():
+    bare = "\n".join(line for line in KR6_OPW.splitlines() if not line.startswith("opw_kinematics_joint"))
+    params = vf.read_opw_yaml(bare, name="kr6", label="kr6.yaml")
+    assert (params.offsets, params.sign_corrections) == ((0.0,) * 6, (1.0,) * 6)
+    assert (params.name, params.source) == ("kr6", "kr6.yaml")
+    assert (params.a1, params.a2, params.b, params.c1, params.c2, params.c3, params.c4) == (
+        0.025, -0.035, 0.0, 0.4, 0.315, 0.365, 0.08)
+
+
+@pytest.mark.parametrize("blocks", [2, 3])
+def test_an_opw_file_with_several_parameter_sets_is_refused_by_their_count(blocks):
+    text = "".join(_indented(KR6_OPW, 1).replace("k0:", f"robot{i}:") for i in range(blocks))
+    with pytest.raises(vf.VerifyInputError) as exc:
+        vf.read_opw_yaml(text, label="two.yaml")
+    assert str(exc.value) == f"two.yaml: {blocks} OPW parameter sets in the file; give one"
+
+
+def test_an_opw_length_is_read_up_to_the_reach_bound_and_refused_beyond_it():
+    from ref_impl.tolerances import REACH_MAX_MM
+    at = KR6_OPW.replace("c4:  0.080", f"c4:  {REACH_MAX_MM / 1000.0!r}")
+    assert vf.read_opw_yaml(at).c4 == REACH_MAX_MM / 1000.0
+    beyond = KR6_OPW.replace("c4:  0.080", f"c4:  {REACH_MAX_MM / 1000.0 * (1 + 1e-9)!r}")
+    with pytest.raises(vf.VerifyInputError) as exc:
+        vf.read_opw_yaml(beyond, label="far.yaml")
+    assert str(exc.value).startswith("far.yaml: c4 = ") and str(exc.value).endswith(
+        f" m is beyond the {REACH_MAX_MM:g} mm a robot may reach (REACH_MAX_MM)")
+
+
+@pytest.mark.parametrize("value, message", [
+    ("true", "text: c3 must be a number, got True"), ("[1]", "text: c3 must be a number, got a list of 1 items"),
+    ("1" + "0" * 400, "text: c3 must be a finite number, got an integer of 401 digits (beyond float64)"),
+    (".inf", "text: c3 must be finite, got inf")])
+def test_an_opw_length_that_is_no_finite_number_is_named_with_its_value(value, message):
+    with pytest.raises(vf.VerifyInputError) as exc:
+        vf.read_opw_yaml(KR6_OPW.replace("c3:  0.365", f"c3:  {value}"))
+    assert str(exc.value) == message
+
+
 # -- malformed URDFs: each its exit status and message -----------------------------------------------
 
 def _edit(text: str, old: str, new: str) -> str:
