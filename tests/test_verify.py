@@ -1369,3 +1369,69 @@ def test_check_arguments_takes_the_ends_of_the_ranges_and_names_a_bad_tip_or_bas
         with pytest.raises(TypeError) as exc:
             vf.run.check_arguments(1, 0, tip, base, None)
         assert str(exc.value) == message
+
+
+# -- the pose check: the file's tip pose by every library against base·T6·tool ------------------------
+
+def test_the_pose_check_compares_each_witness_at_the_seeds_samples_with_its_bounds(kr6_urdf, tmp_path):
+    src = vf.load(write(tmp_path, "kr6.urdf", kr6_urdf))
+    info, fit = vf.classify_source(src)
+    check = vf.checks.pose_check(src, info, fit, 12, np.random.default_rng(SEED), ("pinocchio", "pytorch_kinematics"))
+    q = vf.checks.file_samples(info, 12, np.random.default_rng(SEED))
+    pos_b, rot_b = vf.pose_bounds(fit.robot, fit, info.rounding_rad)
+    witnesses, _ = vf.checks._urdf_witnesses(src, info, pos_b, rot_b, ("pinocchio", "pytorch_kinematics"))
+    T_model = rb.vendor_flange_pose(fit.robot, q)
+    assert check.ok and check.failures == ()
+    assert {k: check.figures[k] for k in ("samples", "jacobian_samples", "model_position_bound_mm",
+                                          "model_rotation_bound")} == {
+        "samples": 12, "jacobian_samples": min(12, vf.checks.FLANGE_JACOBIAN_N), "model_position_bound_mm": pos_b,
+        "model_rotation_bound": rot_b}
+    rows = check.figures["witnesses"]
+    assert [r["witness"] for r in rows] == [w.label for w in witnesses] and len(rows) >= 3
+    for r, w in zip(rows, witnesses):
+        dp = np.linalg.norm(w.fk(q)[:, :3, 3] - T_model[:, :3, 3], axis=1)
+        dr = np.abs(w.fk(q)[:, :3, :3] - T_model[:, :3, :3]).max()
+        assert (r["position_max_mm"], r["worst_sample"], r["rotation_max"]) == (float(dp.max()), int(np.argmax(dp)),
+                                                                                  float(dr))
+        assert (r["position_bound_mm"], r["rotation_bound"]) == (w.position_atol_mm, w.rotation_atol)
+        assert ("jacobian_ratio_max" in r) == (w.jacobian is not None)
+    with_jacobian = sum(w.jacobian is not None for w in witnesses)
+    assert check.compared == 12 * len(witnesses) + 12 * with_jacobian
+    assert check.summary.endswith(f"; 12 samples × {len(rows)} witnesses, body Jacobians at 12")
+
+
+def test_the_pose_check_fails_each_witness_off_the_model_with_its_figures(kr6_urdf, tmp_path, monkeypatch):
+    """A model 1 mm off (base·T6·tool shifted along x): every witness fails, with the largest distance,
+    its bound and the sample where it is."""
+    src = vf.load(write(tmp_path, "kr6.urdf", kr6_urdf))
+    info, fit = vf.classify_source(src)
+    real = rb.vendor_flange_pose
+
+    def shifted(robot, q):
+        T = real(robot, q)
+        T[..., 0, 3] += 1.0
+        return T
+
+    monkeypatch.setattr(vf.checks.rb, "vendor_flange_pose", shifted)
+    check = vf.checks.pose_check(src, info, fit, 8, np.random.default_rng(SEED), ("pinocchio",))
+    q = vf.checks.file_samples(info, 8, np.random.default_rng(SEED))
+    (row,) = check.figures["witnesses"]
+    (failure,) = [f for f in check.failures if f.what.startswith("tip pose off")]
+    assert check.verdict is vf.Verdict.DISAGREES and failure.where == "pose: pinocchio urdf"
+    assert (failure.measured, failure.bound) == (row["position_max_mm"], row["position_bound_mm"])
+    assert abs(failure.measured - 1.0) <= 1e-9 and failure.detail == f"at q = {np.round(q[row['worst_sample']], 6).tolist()}"
+    assert failure.what == (f"tip pose off by {row['position_max_mm']:.3g} mm / {row['rotation_max']:.3g} (bounds "
+                            f"{row['position_bound_mm']:.3g} mm / {row['rotation_bound']:.3g})")
+
+
+def test_the_pose_check_without_a_library_that_reads_urdf_fails_saying_so(kr6_urdf, tmp_path):
+    src = vf.load(write(tmp_path, "kr6.urdf", kr6_urdf))
+    info, fit = vf.classify_source(src)
+    n = vf.checks.FLANGE_JACOBIAN_N + 50                       # body Jacobians at FLANGE_JACOBIAN_N of them
+    check = vf.checks.pose_check(src, info, fit, n, np.random.default_rng(SEED), ("opw",))
+    assert (check.name, check.verdict, check.compared, check.summary) == ("pose", vf.Verdict.DISAGREES, 0,
+                                                                         "no library reads this file")
+    assert check.failures == (Failure("no library reads URDF chains", "pose"),)
+    pos_b, rot_b = vf.pose_bounds(fit.robot, fit, info.rounding_rad)
+    assert check.figures == {"samples": n, "jacobian_samples": vf.checks.FLANGE_JACOBIAN_N,
+                             "model_position_bound_mm": pos_b, "model_rotation_bound": rot_b}
