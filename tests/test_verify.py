@@ -1435,3 +1435,53 @@ def test_the_pose_check_without_a_library_that_reads_urdf_fails_saying_so(kr6_ur
     pos_b, rot_b = vf.pose_bounds(fit.robot, fit, info.rounding_rad)
     assert check.figures == {"samples": n, "jacobian_samples": vf.checks.FLANGE_JACOBIAN_N,
                              "model_position_bound_mm": pos_b, "model_rotation_bound": rot_b}
+
+
+# -- the crosscheck check: FK, ⁶J₆ and det (4.1) against the libraries --------------------------------
+
+def _crosscheck_run(monkeypatch, corrupt=None):
+    """compare.run as the crosscheck check calls it, its arguments recorded, its first record's ⁶J₆
+    error replaced by `corrupt` if given."""
+    from crosscheck.compare import engine as compare
+    real, seen = compare.run, {}
+
+    def run(robot, **kw):
+        seen.update(kw, robot=robot)
+        res = real(robot, **kw)
+        if corrupt is not None:
+            res.records[0].lin_max_mm = corrupt
+        seen["result"] = res
+        return res
+
+    monkeypatch.setattr(compare, "run", run)
+    return seen
+
+
+def test_the_crosscheck_check_runs_the_engine_with_its_arguments_and_sums_each_library(monkeypatch):
+    seen = _crosscheck_run(monkeypatch)
+    check = vf.checks.crosscheck_check(KR16, 20, 5, ("pinocchio", "rtb"))
+    res = seen["result"]
+    assert (seen["robot"], seen["n_random"], seen["seed"], seen["libraries"], seen["n_base"]) == (
+        KR16, 20, 5, ("pinocchio", "rtb"), vf.checks.N_BASE)
+    assert check.ok and check.compared == sum(r.n for r in res.records) > 0 and check.data is res
+    assert check.figures["records"] == len(res.records) and list(check.figures["libraries"]) == ["pinocchio", "rtb"]
+    for name, d in check.figures["libraries"].items():
+        mine = [r for r in res.records if r.library == name]
+        assert d == {"records": len(mine), "fk_pos_max_mm": max(r.fk_pos_max_mm for r in mine),
+                     "lin_max_mm": max(np.nan_to_num(r.lin_max_mm) for r in mine),
+                     "ang_max": max(np.nan_to_num(r.ang_max) for r in mine),
+                     "det_ratio_max": max(max(np.nan_to_num(r.det_lu_ratio_max), np.nan_to_num(r.det_sv_ratio_max))
+                                          for r in mine)}
+    assert check.summary == (f"FK, ⁶J₆ and det (4.1) against 2 libraries (pinocchio, rtb): {len(res.records)} records, "
+                             f"{check.compared} comparisons, all agree" + "".join(
+                                 f"; near-singular set {u.name} not judged: {u.reason}" for u in res.unbuilt))
+    assert check.figures["not_judged_sets"] == {u.name: u.reason for u in res.unbuilt}
+
+
+def test_the_crosscheck_check_fails_with_each_record_that_disagrees(monkeypatch):
+    seen = _crosscheck_run(monkeypatch, corrupt=1e3)                 # 1 m off in a linear row of ⁶J₆
+    check = vf.checks.crosscheck_check(KR16, 20, 5, ("pinocchio",))
+    res = seen["result"]
+    assert res.failures and check.verdict is vf.Verdict.DISAGREES and "comparisons, DISAGREEMENT" in check.summary
+    assert check.failures == tuple(Failure(f.what, f"crosscheck: {f.where}", f.measured, f.bound) for f in res.failures)
+    assert all(f.measured is not None and f.bound is not None for f in check.failures)
