@@ -1485,3 +1485,41 @@ def test_the_crosscheck_check_fails_with_each_record_that_disagrees(monkeypatch)
     assert res.failures and check.verdict is vf.Verdict.DISAGREES and "comparisons, DISAGREEMENT" in check.summary
     assert check.failures == tuple(Failure(f.what, f"crosscheck: {f.where}", f.measured, f.bound) for f in res.failures)
     assert all(f.measured is not None and f.bound is not None for f in check.failures)
+
+
+# -- the proofs check: the proofs for all lengths at the robot's lengths --------------------------------
+
+def _proofs(monkeypatch, failures=()):
+    """The proofs check on a small symbolic result: two entries of (3.15) that hold, another claim that
+    holds, and a misprint whose residual is a multiple of l3 (it vanishes where l3 = 0)."""
+    import types
+    from crosscheck.paper import proofs
+    l3 = proofs.LENGTHS[2]
+    verdicts = [proofs.Verdict("J[1,1]", "(3.15)", proofs.HOLDS, "0"), proofs.Verdict("J[1,2]", "(3.15)", proofs.HOLDS, "0"),
+                proofs.Verdict("J[x]", "(3.14)", proofs.HOLDS, "0"),
+                proofs.Verdict("l3 misprint", "(2.2b)", proofs.MISPRINT, "l3*s3", residual_expr=l3 * proofs.s[2])]
+    monkeypatch.setattr(vf.checks, "symbolic_proofs", lambda: types.SimpleNamespace(verdicts=verdicts,
+                                                                                     failures=tuple(failures)))
+
+
+def test_the_proofs_check_counts_what_holds_at_the_lengths_and_names_the_errata_that_vanish(monkeypatch):
+    _proofs(monkeypatch)
+    rx160 = ri.robots.catalogue()["staubli_rx160"]                     # l3 = 0: the misprint vanishes
+    here = vf.checks.proofs_check(rx160)
+    assert (here.name, here.verdict, here.compared) == ("proofs", vf.Verdict.AGREES, 4)
+    assert here.figures == {"claims": 4, "hold": 4, "jacobian_entries_hold": 2, "errata_that_vanish_here": ["l3 misprint"]}
+    assert here.summary == ("4 of 4 claims hold with these lengths (2 of the 36 entries of (3.15)), each proved for "
+                            "all lengths and evaluated at these; errata that vanish here: l3 misprint")
+    assert [v.claim for v in here.data] == ["J[1,1]", "J[1,2]", "J[x]", "l3 misprint"]
+    there = vf.checks.proofs_check(KR16)
+    assert there.figures == {"claims": 4, "hold": 3, "jacobian_entries_hold": 2, "errata_that_vanish_here": []}
+    assert there.summary == ("3 of 4 claims hold with these lengths (2 of the 36 entries of (3.15)), each proved for "
+                             "all lengths and evaluated at these")
+
+
+def test_the_proofs_check_fails_when_our_own_derivations_disagree(monkeypatch):
+    _proofs(monkeypatch, [Failure("the two derivations of ⁶J₆ differ", "(3.12)–(3.15)", detail="entry (1, 1)")])
+    check = vf.checks.proofs_check(KR16)
+    assert check.verdict is vf.Verdict.DISAGREES and check.summary == ("1 of our own derivations disagree: no "
+                                                                       "verdict stands")
+    assert check.failures == (Failure("the two derivations of ⁶J₆ differ", "proofs: (3.12)–(3.15)", detail="entry (1, 1)"),)
