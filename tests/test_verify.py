@@ -1523,3 +1523,37 @@ def test_the_proofs_check_fails_when_our_own_derivations_disagree(monkeypatch):
     assert check.verdict is vf.Verdict.DISAGREES and check.summary == ("1 of our own derivations disagree: no "
                                                                        "verdict stands")
     assert check.failures == (Failure("the two derivations of ⁶J₆ differ", "proofs: (3.12)–(3.15)", detail="entry (1, 1)"),)
+
+
+def test_a_locus_angle_is_shifted_into_the_limits_by_the_fewest_turns_downward_first():
+    shift, two_pi = vf.checks._shift_into, 2 * math.pi
+    assert shift(3.0, -7.0, 7.0) == 3.0
+    assert shift(8.0, -7.0, 7.0) == 8.0 - two_pi                       # one turn down before one up
+    assert shift(-8.0, -7.0, 7.0) == -8.0 + two_pi
+    assert shift(14.0, -7.0, 7.0) == 14.0 - 2 * two_pi and shift(-14.0, -7.0, 7.0) == -14.0 + 2 * two_pi
+    assert shift(20.0, -7.0, 7.0) is None and shift(-20.0, -7.0, 7.0) is None   # three turns: not tried
+    assert shift(1.0, -1.0, 1.0) == 1.0 and shift(-1.0, -1.0, 1.0) == -1.0        # the limits themselves
+    assert shift(1.5, -1.0, 1.0) is None
+
+
+def test_each_locus_witness_lies_on_its_locus_with_the_other_joints_at_mid_range():
+    robot = KR16
+    lim = robot.limits_array
+    mid = lim.mean(axis=1)
+    w = vf.checks.locus_witnesses(robot)
+    reach = ri.locus_reachability(robot)
+    assert set(w) == {"wrist", "elbow", "shoulder"}
+    others = lambda q, joints: np.delete(q, joints).tolist() == np.delete(mid, joints).tolist()
+    assert w["wrist"][4] == float(reach["wrist"]["theta5"][0]) and others(w["wrist"], [4])
+    assert others(w["elbow"], [2]) and lim[2, 0] <= w["elbow"][2] <= lim[2, 1]
+    assert min(abs(math.remainder(w["elbow"][2] - r, 2 * math.pi)) for r in reach["elbow"]["theta3_star"]) <= 1e-12
+    assert others(w["shoulder"], [1, 2]) and lim[2, 0] <= w["shoulder"][2] <= lim[2, 1]
+    roots = ri.singular_theta3_double_star(robot, w["shoulder"][1])
+    assert min(abs(math.remainder(w["shoulder"][2] - r, 2 * math.pi)) for r in roots) <= 1e-12
+    # the smallest θ'2 of the grid at which a root lies within θ'3's limits
+    grid = np.linspace(lim[1, 0], lim[1, 1], vf.checks.WITNESS_GRID)
+    first = next(t for t in grid if any(vf.checks._shift_into(float(r), lim[2, 0], lim[2, 1]) is not None
+                                        for r in ri.singular_theta3_double_star(robot, t) if not math.isnan(r)))
+    assert w["shoulder"][1] == first
+    for q in w.values():
+        assert np.abs(ri.singular_distances(robot, q)).min() <= 1e-9 and ri.within_limits(robot, q)
