@@ -707,6 +707,8 @@ class Summary:
     seconds_mutmut: float = 0.0
     #: mutmut was stopped by --minutes (the mutants it had not run are "not run")
     stopped: bool = False
+    #: the stages it was stopped in
+    stopped_stages: list[str] = field(default_factory=list)
     #: per stage: the commit whose tree it copied ("+changes": with uncommitted changes), its mutmut time [s]
     commits: dict[str, str] = field(default_factory=dict)
     seconds: dict[str, float] = field(default_factory=dict)
@@ -1000,8 +1002,10 @@ def render(summary: Summary, command: str) -> str:
         f"{c['detected']} detected of {c['total']} mutants, {c['equivalent']} equivalent.  mutmut {version}; "
         f"runtime: mutmut {summary.seconds_mutmut / 60:.1f} min, hand mutants {summary.seconds_hand / 60:.1f} min.",
         "",
-        *([f"**Not run: {c['not_run']} of the {len(mutants)} mutants.** mutmut was stopped after "
-           f"{summary.seconds_mutmut / 60:.0f} min (`--minutes`); it runs first the mutants whose tests take least "
+        *([f"**Not run: {c['not_run']} of the {len(mutants)} mutants.** mutmut was stopped (`--minutes`) in "
+           + (", ".join(f"the {st} stage after {summary.seconds[st] / 60:.0f} min" for st in summary.stopped_stages)
+              or f"a stage, {summary.seconds_mutmut / 60:.0f} min in all")
+           + "; it runs first the mutants whose tests take least "
            "time, so those left are in the functions the most tests reach.  They are counted per module below "
            "and left out of every score.", ""] if c["not_run"] or summary.stopped else []),
         f"Command: `{command}` (the mutmut and pytest settings are `[tool.mutmut]` in pyproject.toml).",
@@ -1132,6 +1136,8 @@ def main(argv: list[str] | None = None) -> int:
             "pytest_add_cli_args_test_selection"]
         summary.seconds[name], stopped, summary.commits[name] = stage_record(work, d)
         summary.stopped |= stopped
+        if stopped:
+            summary.stopped_stages.append(name)
     summary.seconds_mutmut = sum(summary.seconds.values())
     summary.mutants = read_results(work)
     files = test_selection(config)
