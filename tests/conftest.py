@@ -2,7 +2,9 @@
 several test files (and the report test) share.  Plain helpers are in helpers.py."""
 from __future__ import annotations
 
+import contextlib
 import os
+from collections.abc import Iterator
 
 import numpy as np
 import pytest
@@ -117,6 +119,21 @@ def _recording() -> bool:
     return os.environ.get("MUTANT_UNDER_TEST") == "stats"
 
 
+@contextlib.contextmanager
+def _recorded_apart(store: dict, key) -> Iterator[None]:
+    """What mutmut records inside the block, stored under `key` and kept out of the current test's
+    record (which gets back what it had before)."""
+    from mutmut.state import state
+    reached = state()._stats
+    before = set(reached)
+    reached.clear()
+    try:
+        yield
+    finally:
+        store[key] = set(reached)
+        reached.update(before)
+
+
 @pytest.hookimpl(hookwrapper=True)
 def pytest_fixture_setup(fixturedef, request):
     """mutmut gives a test the functions reached during its own setup, call and teardown, so what a
@@ -126,15 +143,8 @@ def pytest_fixture_setup(fixturedef, request):
     if not _recording() or fixturedef.scope == "function":
         yield
         return
-    from mutmut.state import state
-    reached = state()._stats
-    before = set(reached)
-    reached.clear()
-    try:
+    with _recorded_apart(_SHARED_REACH, fixturedef):
         yield
-    finally:
-        _SHARED_REACH[fixturedef] = set(reached)
-        reached.update(before)
 
 
 #: The same per test module, for what importing it reached (module-level data such as the corpus's entries).
@@ -148,15 +158,8 @@ def pytest_make_collect_report(collector):
     if not _recording() or not isinstance(collector, pytest.Module):
         yield
         return
-    from mutmut.state import state
-    reached = state()._stats
-    before = set(reached)
-    reached.clear()
-    try:
+    with _recorded_apart(_IMPORT_REACH, collector.nodeid):
         yield
-    finally:
-        _IMPORT_REACH[collector.nodeid] = set(reached)
-        reached.update(before)
 
 
 @pytest.hookimpl(tryfirst=True)

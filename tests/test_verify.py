@@ -229,6 +229,22 @@ def test_limits_at_4_pi_are_read_and_a_file_in_degrees_is_read_in_radians(tmp_pa
                                                                                               math.radians(170)),) * 6
 
 
+def _packaged_kr6(tmp_path: Path, kr6_urdf: str) -> Path:
+    """A top-level xacro named "$(arg name)_$(env VERIFY_TEST_NAME)" that includes the KR6's body from
+    the package bot_support under tmp_path/packages, with a root link "world" above base_link."""
+    pkg = tmp_path / "packages" / "bot_support"
+    (pkg / "urdf").mkdir(parents=True)
+    (pkg / "package.xml").write_text("<package><name>bot_support</name></package>", encoding="utf-8")
+    body = kr6_urdf[kr6_urdf.index(">", kr6_urdf.index("<robot")) + 1: kr6_urdf.rindex("</robot>")]
+    world = ('<link name="world"/><joint name="world_joint" type="fixed"><parent link="world"/>'
+             '<child link="base_link"/><origin xyz="0 0 0.5"/></joint>')                   # a root above base_link
+    xmlns = 'xmlns:xacro="http://www.ros.org/wiki/xacro"'
+    (pkg / "urdf" / "body.xacro").write_text(f"<robot {xmlns}>{world}{body}</robot>", encoding="utf-8")
+    return write(tmp_path, "top.xacro", '<robot name="$(arg name)_$(env VERIFY_TEST_NAME)" '
+                 'xmlns:xacro="http://www.ros.org/wiki/xacro"><xacro:arg name="name" default="none"/>'
+                 '<xacro:include filename="$(find bot_support)/urdf/body.xacro"/></robot>')
+
+
 def test_verify_passes_each_of_its_arguments_to_the_step_that_reads_it(tmp_path, kr6_urdf, monkeypatch):
     """verify() = load → classify_source → run_checks: n, seed, libraries, kind, limits, xacro_args,
     package_paths, allow_env, tip and base each reach the step that reads it (the checks recorded here)."""
@@ -246,17 +262,7 @@ def test_verify_passes_each_of_its_arguments_to_the_step_that_reads_it(tmp_path,
     assert np.allclose(np.degrees(seen["info"].upper), [170, 45, 156, 185, 120, 350])          # the limits file's
     vf.verify(KR6_OPW, kind="opw")
     assert seen["source"].kind is vf.SourceKind.OPW and (seen["n"], seen["seed"]) == (vf.DEFAULT_N, DEFAULT_SEED)
-    pkg = tmp_path / "packages" / "bot_support"
-    (pkg / "urdf").mkdir(parents=True)
-    (pkg / "package.xml").write_text("<package><name>bot_support</name></package>", encoding="utf-8")
-    body = kr6_urdf[kr6_urdf.index(">", kr6_urdf.index("<robot")) + 1: kr6_urdf.rindex("</robot>")]
-    world = ('<link name="world"/><joint name="world_joint" type="fixed"><parent link="world"/>'
-             '<child link="base_link"/><origin xyz="0 0 0.5"/></joint>')                   # a root above base_link
-    xmlns = 'xmlns:xacro="http://www.ros.org/wiki/xacro"'
-    (pkg / "urdf" / "body.xacro").write_text(f"<robot {xmlns}>{world}{body}</robot>", encoding="utf-8")
-    top = write(tmp_path, "top.xacro", '<robot name="$(arg name)_$(env VERIFY_TEST_NAME)" '
-                'xmlns:xacro="http://www.ros.org/wiki/xacro"><xacro:arg name="name" default="none"/>'
-                '<xacro:include filename="$(find bot_support)/urdf/body.xacro"/></robot>')
+    top = _packaged_kr6(tmp_path, kr6_urdf)
     monkeypatch.setenv("VERIFY_TEST_NAME", "env")
     vf.verify(top, tip="link_6", base="base_link", xacro_args={"name": "kr6"}, package_paths=[tmp_path / "packages"],
               allow_env=["VERIFY_TEST_NAME"])
@@ -1268,17 +1274,7 @@ def test_the_command_reads_tip_base_xacro_arguments_packages_and_environment_nam
 
     monkeypatch.setattr(cm, "run_checks", checks)
     monkeypatch.setattr(cm, "write_report", lambda result, folder: folder / "verify.md")
-    pkg = tmp_path / "packages" / "bot_support"
-    (pkg / "urdf").mkdir(parents=True)
-    (pkg / "package.xml").write_text("<package><name>bot_support</name></package>", encoding="utf-8")
-    body = kr6_urdf[kr6_urdf.index(">", kr6_urdf.index("<robot")) + 1: kr6_urdf.rindex("</robot>")]
-    world = ('<link name="world"/><joint name="world_joint" type="fixed"><parent link="world"/>'
-             '<child link="base_link"/><origin xyz="0 0 0.5"/></joint>')
-    xmlns = 'xmlns:xacro="http://www.ros.org/wiki/xacro"'
-    (pkg / "urdf" / "body.xacro").write_text(f"<robot {xmlns}>{world}{body}</robot>", encoding="utf-8")
-    top = write(tmp_path, "top.xacro", '<robot name="$(arg name)_$(env VERIFY_TEST_NAME)" '
-                'xmlns:xacro="http://www.ros.org/wiki/xacro"><xacro:arg name="name" default="none"/>'
-                '<xacro:include filename="$(find bot_support)/urdf/body.xacro"/></robot>')
+    top = _packaged_kr6(tmp_path, kr6_urdf)
     monkeypatch.setenv("VERIFY_TEST_NAME", "env")
     code, out, err = run_cli([str(top), "--tip", "link_6", "--base", "base_link", "--xacro-arg", "name:=kr6",
                               "--package-path", str(tmp_path / "packages"), "--allow-env", "VERIFY_TEST_NAME",
