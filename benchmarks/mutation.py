@@ -705,9 +705,7 @@ class Summary:
     mutants: list[Mutant] = field(default_factory=list)
     hand: list[tuple[HandMutant, str]] = field(default_factory=list)
     seconds_mutmut: float = 0.0
-    #: mutmut was stopped by --minutes (the mutants it had not run are "not run")
-    stopped: bool = False
-    #: the stages it was stopped in
+    #: the stages mutmut was stopped in by --minutes (the mutants it had not run are "not run")
     stopped_stages: list[str] = field(default_factory=list)
     #: per stage: the commit whose tree it copied ("+changes": with uncommitted changes), its mutmut time [s]
     commits: dict[str, str] = field(default_factory=dict)
@@ -1007,7 +1005,7 @@ def render(summary: Summary, command: str) -> str:
               or f"a stage, {summary.seconds_mutmut / 60:.0f} min in all")
            + "; it runs first the mutants whose tests take least "
            "time, so those left are in the functions the most tests reach.  They are counted per module below "
-           "and left out of every score.", ""] if c["not_run"] or summary.stopped else []),
+           "and left out of every score.", ""] if c["not_run"] or summary.stopped_stages else []),
         f"Command: `{command}` (the mutmut and pytest settings are `[tool.mutmut]` in pyproject.toml).",
         "",
         "Tests run against each mutant (`pytest -x` with " + " ".join(f"`{a}`" for a in _config().get("pytest_add_cli_args", []))
@@ -1135,7 +1133,6 @@ def main(argv: list[str] | None = None) -> int:
         summary.tests[name] = tomllib.loads((d / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["mutmut"][
             "pytest_add_cli_args_test_selection"]
         summary.seconds[name], stopped, summary.commits[name] = stage_record(work, d)
-        summary.stopped |= stopped
         if stopped:
             summary.stopped_stages.append(name)
     summary.seconds_mutmut = sum(summary.seconds.values())
