@@ -201,6 +201,8 @@ def singular_theta3_double_star(robot: Robot, theta2: Any) -> np.ndarray:
     require_robot(robot, "singular_theta3_double_star (4.2)")
     theta2 = as_real_array(theta2, "theta2", "rad")
     forearm_radius(robot)                           # rejects λ₄ = l₃ = 0
+    if theta2.ndim == 0:
+        return _double_star_one(robot, theta2[()])
     l3, lam4 = robot.l3, robot.lambda4
     K = robot.l2 * np.sin(theta2) - robot.l1
     disc = theta3_double_star_discriminant(robot, theta2)
@@ -214,6 +216,21 @@ def singular_theta3_double_star(robot: Robot, theta2: Any) -> np.ndarray:
         half2 = np.arctan2(K - lam4, -l3 + root)
     phi = 2 * np.stack([half1, half2], axis=-1)
     return _wrap(phi - theta2[..., None])
+
+
+def _double_star_one(robot: Robot, theta2: np.float64) -> np.ndarray:
+    """`singular_theta3_double_star` of one θ'₂ (each guard test of Section 5's iteration): the same
+    operations on numpy scalars, so the same bits, without numpy's cost per operation on 0-d arrays.
+    K·K is the array path's K ** 2 (numpy squares an array by a product).  (2,) [rad]."""
+    l3, lam4 = robot.l3, robot.lambda4
+    K = robot.l2 * np.sin(theta2) - robot.l1
+    disc = robot.l3 ** 2 + robot.lambda4 ** 2 - K * K
+    root = np.sqrt(disc) if disc >= 0 else np.nan
+    if l3 > 0:
+        half1, half2 = np.arctan2(K - lam4, -l3 - root), np.arctan2(-l3 - root, lam4 + K)
+    else:
+        half1, half2 = np.arctan2(-l3 + root, lam4 + K), np.arctan2(K - lam4, -l3 + root)
+    return _wrap(2 * np.array([half1, half2]) - theta2)
 
 
 def singular_distances(robot: Robot, q: Any) -> np.ndarray:

@@ -528,6 +528,20 @@ def test_double_star_roots_are_the_printed_pair(name, rng):
         assert resid.max() <= 1e-12, (k, resid.max())
 
 
+@pytest.mark.parametrize("name", list(ARMS))
+def test_one_theta2_gives_the_bits_of_a_batch(name, rng):
+    """One θ'₂ (each guard test of Section 5) is computed on scalars, a batch on arrays: the same
+    bits, NaN where no real root exists, on every sign branch of the formula."""
+    robot = ARMS[name]
+    theta2 = np.concatenate([rng.uniform(-4.0, 4.0, 300), [0.0, -0.0, math.pi / 2, -math.pi / 2]])
+    batch = ri.singular_theta3_double_star(robot, theta2)
+    for t2, roots in zip(theta2, batch):
+        one = ri.singular_theta3_double_star(robot, t2)
+        assert one.shape == (2,) and np.array_equal(one, roots, equal_nan=True), (t2, one, roots)
+        assert np.array_equal(one[~np.isnan(one)].view(np.uint64), roots[~np.isnan(roots)].view(np.uint64))
+    assert np.isnan(batch).any() and not np.isnan(batch).all()     # both cases met
+
+
 def test_double_star_roots_of_a_short_l3_where_the_printed_denominator_vanishes():
     """0 < l₃ ≤ 1 mm at the θ'₂ where λ₄ + l₂S₂ − l₁ = 0: the printed (−l₃ + √D)/(λ₄ + K) is then 0/0
     up to rounding (√D → l₃), so the "+" root must come from the equal (K − λ₄)/(−l₃ − √D) for every
