@@ -8,15 +8,17 @@ findings in the reports, not failures of the suite.
 `build(names, jobs)` builds the typed results in `jobs` worker processes: each report is a task, and a
 report made of independent parts (the public corpus, a robot each) is a task per part, joined in the
 parent; the longest tasks start first.  Each task's result is the one a single process computes: a
-report's randomness is seeded by the report itself, never by the order of the tasks.
+report's randomness is seeded by the report itself, never by the order of the tasks.  Every build
+and render runs on `BLAS_THREADS` BLAS thread (`blas_threads`), in this process and in each worker.
 """
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import os
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import Any, Callable, Iterator, Sequence
 
 import ref_impl as ri
 
@@ -138,10 +140,29 @@ def default_jobs() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
 
 
+#: BLAS threads of a process while it builds or renders reports.  Their matrices (6 × 6 and 4 × 4,
+#: stacked over a few thousand samples) are far below OpenBLAS's threading thresholds, so more threads
+#: gain nothing and compete with `build`'s worker processes; with one, no figure can depend on how many
+#: cores a machine has (the environment section of each report names the count).
+BLAS_THREADS = 1
+
+
+@contextlib.contextmanager
+def blas_threads(n: int = BLAS_THREADS) -> Iterator[None]:
+    """Every BLAS library of this process on n threads inside the block: numpy's and scipy's own
+    OpenBLAS (scipy.linalg is loaded first, so that its copy is limited too)."""
+    import importlib
+    import threadpoolctl
+    importlib.import_module("scipy.linalg")
+    with threadpoolctl.threadpool_limits(n, user_api="blas"):
+        yield
+
+
 def _task(name: str, part, shared=None) -> object:
     """One task of `build` (a worker process runs it): the report `name`, or one part of it."""
     maker = REPORTS[name]
-    return maker.build() if part is None else maker.parts.build(part, shared)
+    with blas_threads():
+        return maker.build() if part is None else maker.parts.build(part, shared)
 
 
 def build(names: Sequence[str] | None = None, jobs: int | None = None) -> dict[str, object]:
@@ -161,7 +182,7 @@ def build(names: Sequence[str] | None = None, jobs: int | None = None) -> dict[s
     tasks = [(n, None, None) for n in whole] + [(n, i, p) for n in parts for i, p in enumerate(parts[n])]
     jobs = min(jobs, len(tasks))
     if jobs <= 1:                               # one task, or one process: here, in REPORTS's order
-        return {name: REPORTS[name].build() for name in names}
+        return {name: _task(name, None) for name in names}
     import concurrent.futures as cf
     import multiprocessing
     done: dict = {}
@@ -170,7 +191,8 @@ def build(names: Sequence[str] | None = None, jobs: int | None = None) -> dict[s
         futures = {pool.submit(_task, n, None): (n, None) for n in whole}
         try:
             for n in parts:                     # what the parts share: here, while the workers build
-                shared = REPORTS[n].parts.shared() if REPORTS[n].parts.shared is not None else None
+                with blas_threads():
+                    shared = REPORTS[n].parts.shared() if REPORTS[n].parts.shared is not None else None
                 futures |= {pool.submit(_task, n, p, shared): (n, i) for i, p in enumerate(parts[n])}
             for f in cf.as_completed(futures):
                 done[futures[f]] = f.result()
@@ -191,8 +213,9 @@ def make(name: str, out_dir: Path, result=None) -> Report:
     if name not in REPORTS:
         raise ValueError(f"unknown report {name!r}; reports: {', '.join(REPORTS)}")
     maker = REPORTS[name]
-    result = maker.build() if result is None else result
-    return dataclasses.replace(maker.write(result, Path(out_dir)), result=result)
+    with blas_threads():
+        result = maker.build() if result is None else result
+        return dataclasses.replace(maker.write(result, Path(out_dir)), result=result)
 
 
 def write_index(out_dir: Path, reports: list[Report]) -> None:

@@ -19,7 +19,7 @@ from crosscheck import report
 from crosscheck.compare import suite
 from crosscheck.ik import truth
 from crosscheck.failures import Failure
-from crosscheck.render import ENVIRONMENT_HEADING, Report, crosscheck as render_crosscheck, robots as render_robots
+from crosscheck.render import ENVIRONMENT_HEADING, Report, numerical_environment, crosscheck as render_crosscheck, robots as render_robots
 from crosscheck.__main__ import main
 
 
@@ -291,33 +291,37 @@ def test_the_committed_reports_are_a_fresh_run_up_to_their_numbers(regenerated):
                         "run `bash .ci/run main`")
 
 
-#: The reports a second process renders in `test_a_second_process_on_one_blas_thread_gives_the_same_bytes` (all but
-#: the two whose builds take minutes: the IK peers and the public corpus).
-RERUN = ("paper_reproduction", "proofs", "crosscheck", "accuracy", "singularities", "ik", "robots")
+def _blas_thread_counts() -> list[int]:
+    import threadpoolctl
+    return sorted({i["num_threads"] for i in threadpoolctl.threadpool_info() if i["user_api"] == "blas"})
 
 
-#: The second process runs OpenBLAS on one thread (this one runs it on one per core): the reports'
-#: matrices are far below OpenBLAS's threading thresholds, so the bytes must not change with the count.
-ONE_THREAD = {"OPENBLAS_NUM_THREADS": "1"}
-#: The BLAS libraries' entries of a report's environment section ("kernel Haswell, 2 threads").
-_ONE_THREAD_LINE = re.compile(rb"(kernel [^,;\n]+), \d+ threads")
+def test_every_report_is_built_and_rendered_on_one_blas_thread(monkeypatch, tmp_path):
+    """No figure can depend on a machine's core count: a build in this process, a worker's task
+    (`_task`, what each worker process runs) and the render all run on `report.BLAS_THREADS`
+    thread, whatever the caller set, and the environment section says so."""
+    import threadpoolctl
+    assert report.BLAS_THREADS == 1
+    seen: dict[str, list] = {"build": [], "write": []}
 
+    def build():
+        seen["build"].append(_blas_thread_counts())
+        return "result"
 
-@pytest.mark.slow
-def test_a_second_process_on_one_blas_thread_gives_the_same_bytes(regenerated, tmp_path):
-    """On one machine the reports are deterministic: another process, the same seed, the same bytes
-    (markdown and figures) whatever the number of BLAS threads, but for the count the environment
-    section names."""
-    args = [a for name in RERUN for a in ("--only", name)] + ["--jobs", "1"]   # no pool: the other tests have the cores
-    subprocess.run([sys.executable, "-m", "crosscheck", "report", "--out", str(tmp_path), *args], check=True,
-                   capture_output=True, cwd=Path(__file__).resolve().parent.parent, env={**os.environ, **ONE_THREAD})
-    for name in _files(tmp_path):
-        first, second = (regenerated / name).read_bytes(), (tmp_path / name).read_bytes()
-        if name.endswith(".md"):                # the environment section names the thread count
-            first, count = _ONE_THREAD_LINE.subn(rb"\1, 1 threads", first)
-            assert count >= 1, f"{name}: its environment section names no BLAS thread count"
-        assert second == first, f"{name} differs between two runs (the second on one BLAS thread)"
+    def write(result, out_dir):
+        seen["write"].append(_blas_thread_counts())
+        return Report("probe.md", numerical_environment(), "ok")
 
+    monkeypatch.setitem(report.REPORTS, "probe", report.Maker(build, write))
+    with threadpoolctl.threadpool_limits(2, user_api="blas"):      # the limit is set, not inherited
+        assert _blas_thread_counts() == [2]
+        report.build(["probe"], jobs=1)
+        report._task("probe", None)
+        text = report.make("probe", tmp_path).text
+        assert _blas_thread_counts() == [2]                       # and given back after
+    assert seen == {"build": [[1]] * 3, "write": [[1]]}
+    blas = [re.search(r"kernel [^,;]+, (\d+ threads?)", part) for part in text.split("; ")]
+    assert [m.group(1) for m in blas if m] and all(m.group(1) == "1 thread" for m in blas if m), text
 
 
 def test_masking_keeps_the_words_and_drops_the_numbers_and_the_machine():

@@ -58,7 +58,7 @@ def numerical_environment() -> str:
         import threadpoolctl
         importlib.import_module("scipy.linalg")      # its own OpenBLAS: loaded in every report's process alike
         blas = "; ".join(sorted(f"{i.get('internal_api')} {i.get('version')} ({i.get('prefix')}), kernel "
-                                f"{i.get('architecture', '?')}, {i.get('num_threads')} threads"
+                                f"{i.get('architecture', '?')}, {i.get('num_threads')} thread{'' if i.get('num_threads') == 1 else 's'}"
                                 for i in threadpoolctl.threadpool_info() if i.get("user_api") == "blas")) or "none loaded"
     except ImportError:
         blas = "not known (threadpoolctl not installed)"
