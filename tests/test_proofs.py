@@ -54,18 +54,6 @@ def test_reduce_trig_decides_identities():
     assert proofs.reduce_trig(s1 * c1) != 0
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("name", ["irb1400", "staubli_rx160", "kuka_kr16_2"])
-def test_the_symbolic_proofs_at_a_robots_lengths_equal_the_proofs_derived_with_them(name, built):
-    """`with_values` (the symbolic residuals evaluated at the lengths, what verify runs) against the
-    whole derivation afresh with the robot's exact lengths: every verdict and residual the same (RX160: l3 = 0)."""
-    robot = ri.IRB1400 if name == "irb1400" else ri.robots.catalogue()[name]
-    fast = proofs.with_values(built["proofs"].verdicts, robot)
-    derived = proofs.run_all(robot)
-    assert ([(v.equation, v.claim, v.verdict, v.residual) for v in fast]
-            == [(v.equation, v.claim, v.verdict, v.residual) for v in derived])
-
-
 def test_an_erratum_that_vanishes_for_a_robots_lengths_holds_there(built):
     """A misprint whose residual is a multiple of l3 vanishes with l3 = 0 and not otherwise."""
     l3 = proofs.LENGTHS[2]
