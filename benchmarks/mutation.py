@@ -37,6 +37,13 @@ time first, so what is left is the mutants of the functions that the most tests 
 it did not run are counted as "not run", per module, and left out of the score, which says so.
 --resume goes on with those in the same work directory, by name, in the copy of the tree the stage
 made (its tree.json names the commit, and so does mutation.md).
+
+Every run also rewrites benchmarks/mutation-results.json (`RESULTS`, committed; --results names
+another): per stage, the commit it copied, its time, the files and tests, each mutant's status (a letter)
+and the diff of each one not detected.  The work directory goes with the checkout; the record does not:
+a stage without a directory is rendered from it, and --resume recreates the stage's copy from its
+commit (git archive) and runs only the mutants the record has not, so that a stage longer than one
+sitting is finished over several.
 """
 from __future__ import annotations
 
@@ -781,6 +788,116 @@ def stage_record(work: Path, stage_dir: Path) -> tuple[float, bool, str]:
     return seconds, t.get("stopped", False), commit
 
 
+# -- the record that outlives the work directory -----------------------------------------------------
+
+#: Every mutant's result, per stage, committed beside mutation.md: the work directory (build/, which git
+#: ignores) goes with the checkout, this file does not.  A stage whose directory is gone is read from it
+#: (mutation.md), and --resume goes on from it in a fresh copy of the commit the stage copied.
+RESULTS = ROOT / "benchmarks" / "mutation-results.json"
+
+#: mutmut's statuses (mutmut/stats.py), one letter each in RESULTS.
+STATUS_CODE = {"killed": "k", "timeout": "t", "caught by type check": "c", "survived": "s", "no tests": "n",
+               "suspicious": "u", "segfault": "f", "skipped": "x", "not checked": "-",
+               "check was interrupted by user": "i"}
+CODE_STATUS = {code: status for status, code in STATUS_CODE.items()}
+
+
+@dataclass
+class StageRecord:
+    """One stage as RESULTS keeps it: the commit it copied, its mutmut time [s], whether it was stopped,
+    the files it mutated and the tests it ran, each mutant's status (by mutmut name, in mutmut's order)
+    and the diff of each one not detected."""
+
+    commit: str
+    seconds: float
+    stopped: bool
+    only_mutate: list[str]
+    tests: list[str]
+    status: dict[str, str]
+    diffs: dict[str, str]
+
+
+def encode_status(status: dict[str, str]) -> dict[str, str]:
+    """{mutant name: status} → {function: one letter per mutant 1, 2, … ("." for a number not there)}."""
+    by_function: dict[str, dict[int, str]] = collections.defaultdict(dict)
+    for name, st in status.items():
+        function, number = name.rsplit("__mutmut_", 1)
+        if st not in STATUS_CODE:
+            raise SystemExit(f"{name}: mutmut status {st!r} has no code in STATUS_CODE")
+        by_function[function][int(number)] = STATUS_CODE[st]
+    return {fn: "".join(codes.get(i, ".") for i in range(1, max(codes) + 1)) for fn, codes in by_function.items()}
+
+
+def decode_status(encoded: dict[str, str]) -> dict[str, str]:
+    """The inverse of `encode_status`."""
+    return {f"{fn}__mutmut_{i}": CODE_STATUS[code] for fn, codes in encoded.items()
+            for i, code in enumerate(codes, start=1) if code != "."}
+
+
+def load_records(path: Path) -> tuple[dict[str, StageRecord], dict | None]:
+    """(stage name → StageRecord, the hand mutants' saved results or None) of RESULTS, empty if absent."""
+    if not path.exists():
+        return {}, None
+    data = json.loads(path.read_text(encoding="utf-8"))
+    stages = {name: StageRecord(st["commit"], st["seconds"], st["stopped"], st["only_mutate"], st["tests"],
+                                decode_status(st["status"]), st["diffs"]) for name, st in data["stages"].items()}
+    return stages, data.get("hand")
+
+
+def save_records(path: Path, stages: dict[str, StageRecord], hand: dict | None) -> None:
+    data = {"about": "benchmarks/mutation.py's record of every mutant's result per stage (mutation.md is made "
+                     "from it); one letter per mutant: " + ", ".join(f"{c} {s}" for s, c in STATUS_CODE.items()),
+            "stages": {name: {"commit": r.commit, "seconds": round(r.seconds, 1), "stopped": r.stopped,
+                              "only_mutate": r.only_mutate, "tests": r.tests, "status": encode_status(r.status),
+                              "diffs": dict(sorted(r.diffs.items()))}
+                       for name, r in sorted(stages.items())},
+            "hand": hand}
+    path.write_text(json.dumps(data, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
+
+
+def merged(fresh: list[Mutant], record: StageRecord | None, commit: str) -> list[Mutant]:
+    """A stage's mutants as its work directory has them, each one it did not run (a resumed copy runs only
+    those the record had not) given the record's status and diff, if the record is of the same commit."""
+    if record is None or record.commit != commit:
+        return fresh
+    for m in fresh:
+        if m.status in STATUS_NOT_RUN and record.status.get(m.name, m.status) not in STATUS_NOT_RUN:
+            m.status, m.diff = record.status[m.name], record.diffs.get(m.name, "")
+            m.verdict = verdict_of(m) if m.status not in STATUS_DETECTED else ""
+    return fresh
+
+
+def recorded_mutants(name: str, record: StageRecord) -> list[Mutant]:
+    """A stage's mutants from its record alone (its work directory is gone)."""
+    out = []
+    for mutant, st in record.status.items():
+        function = mutant.rsplit("__mutmut_", 1)[0]
+        m = Mutant(mutant, st, function, _module(function), record.diffs.get(mutant, ""), stage=name)
+        if st not in STATUS_DETECTED | STATUS_NOT_RUN:
+            m.verdict = verdict_of(m)
+        out.append(m)
+    return out
+
+
+def recreate_stage(sdir: Path, record: StageRecord) -> None:
+    """The stage's work directory afresh: the tree of the commit it copied (git archive), its files to
+    mutate and its tests, as the record names them."""
+    if record.commit.endswith("+changes") or record.commit == "unknown":
+        raise SystemExit(f"{sdir.name}: the record's run copied a tree with uncommitted changes "
+                         f"({record.commit}): it cannot be resumed; run the stage afresh")
+    if sdir.exists():
+        shutil.rmtree(sdir)
+    sdir.mkdir(parents=True)
+    archive = subprocess.run(["git", "archive", "--format=tar", record.commit, "--", *COPY], cwd=ROOT,
+                             capture_output=True)
+    if archive.returncode != 0:
+        raise SystemExit(f"{sdir.name}: git archive {record.commit} failed: {archive.stderr.decode()[-500:]}")
+    subprocess.run(["tar", "-x", "-C", str(sdir)], input=archive.stdout, check=True)
+    write_config(sdir, "only_mutate", record.only_mutate)
+    write_config(sdir, "pytest_add_cli_args_test_selection", record.tests)
+    (sdir / "tree.json").write_text(json.dumps({"commit": record.commit}), encoding="utf-8")
+
+
 def _commit() -> str:
     """The tree's commit, with "+changes" if the work tree differs from it."""
     run = lambda *a: subprocess.run(["git", *a], cwd=ROOT, capture_output=True, text=True).stdout.strip()
@@ -1067,9 +1184,8 @@ def render(summary: Summary, command: str) -> str:
     return "\n".join(lines).rstrip() + "\n"
 
 
-def _saved_hand(saved: Path) -> tuple[list[tuple[HandMutant, str]], float]:
+def _saved_hand(data: dict) -> tuple[list[tuple[HandMutant, str]], float]:
     """The hand mutants' results of an earlier run (those still in HAND_MUTANTS) and its runtime [s]."""
-    data = json.loads(saved.read_text(encoding="utf-8"))
     by_edit = {(hm.path, hm.old, hm.new): hm for hm in HAND_MUTANTS}
     return [(by_edit[(p, o, n)], st) for p, o, n, st in data["results"] if (p, o, n) in by_edit], data["seconds"]
 
@@ -1079,6 +1195,8 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--workdir", type=Path, default=ROOT / "build" / "mutmut")
     ap.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "mutation.md")
+    ap.add_argument("--results", type=Path, default=RESULTS, help="the record of every mutant's result, read and "
+                    "rewritten (a stage without a work directory is taken from it; --resume goes on from it)")
     ap.add_argument("--max-children", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--minutes", type=float, help="stop mutmut after this many minutes; the mutants it did not run "
                     "are reported as not run and left out of the score")
@@ -1105,6 +1223,7 @@ def main(argv: list[str] | None = None) -> int:
         SELECTION = tuple(args.only)
     work = args.workdir.resolve()
     summary = Summary()
+    records, hand_record = load_records(args.results) if not args.only else ({}, None)
     if not args.report_only:
         if work.exists() and not args.keep and not args.resume:
             shutil.rmtree(work)
@@ -1115,8 +1234,14 @@ def main(argv: list[str] | None = None) -> int:
             sdir = work / stage.name
             if args.resume and (sdir / "mutants").is_dir():
                 # the stage goes on in its own copy, whose commit its tree.json names (whatever the tree is now)
-                before = stage_record(work, sdir)[0]
-                names = not_run_names(read_results(sdir, diffs=False, globs=stage.globs))
+                before, _, commit = stage_record(work, sdir)
+                names = not_run_names(merged(read_results(sdir, diffs=False, globs=stage.globs),
+                                             records.get(stage.name), commit))
+            elif args.resume and stage.name in records:
+                # its directory is gone with an earlier checkout: a fresh copy of its commit, the rest by name
+                recreate_stage(sdir, records[stage.name])
+                before = records[stage.name].seconds
+                names = not_run_names(recorded_mutants(stage.name, records[stage.name]))
             else:
                 before = 0.0
                 copy_tree(sdir)
@@ -1128,27 +1253,43 @@ def main(argv: list[str] | None = None) -> int:
                 0.0, False)
             (sdir / "timing.json").write_text(json.dumps({"seconds": before + took, "stopped": stopped}),
                                               encoding="utf-8")
-    for d, _ in stage_dirs(work):
-        name = d.name if d != work else "all"
-        summary.tests[name] = tomllib.loads((d / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["mutmut"][
-            "pytest_add_cli_args_test_selection"]
-        summary.seconds[name], stopped, summary.commits[name] = stage_record(work, d)
+    dirs = {(d.name if d != work else "all"): (d, globs) for d, globs in stage_dirs(work)}
+    for name in [*dirs, *(n for n in records if n not in dirs)]:
+        if name in dirs:                                  # its work directory, what it did not run from the record
+            d, globs = dirs[name]
+            mutmut_config = tomllib.loads((d / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["mutmut"]
+            summary.tests[name] = mutmut_config["pytest_add_cli_args_test_selection"]
+            summary.seconds[name], stopped, summary.commits[name] = stage_record(work, d)
+            mutants = read_results(d, globs=globs)
+            for m in mutants:
+                m.stage = name
+            mutants = merged(mutants, records.get(name), summary.commits[name])
+            records[name] = StageRecord(summary.commits[name], summary.seconds[name], stopped,
+                                        mutmut_config["only_mutate"], summary.tests[name],
+                                        {m.name: m.status for m in mutants}, {m.name: m.diff for m in mutants if m.diff})
+        else:                                             # the record alone: its directory went with a checkout
+            r = records[name]
+            summary.tests[name], summary.seconds[name], summary.commits[name], stopped = r.tests, r.seconds, r.commit, r.stopped
+            mutants = recorded_mutants(name, r)
+        summary.mutants += mutants
         if stopped:
             summary.stopped_stages.append(name)
     summary.seconds_mutmut = sum(summary.seconds.values())
-    summary.mutants = read_results(work)
     files = test_selection(config)
     saved = work / "hand-results.json"
+    earlier = json.loads(saved.read_text(encoding="utf-8")) if saved.exists() else hand_record
     if not args.skip_hand:
-        known = dict(_saved_hand(saved)[0]) if args.rerun_survivors and saved.exists() else None
+        known = dict(_saved_hand(earlier)[0]) if args.rerun_survivors and earlier else None
         start = time.monotonic()
         summary.hand = run_hand_mutants(work, config, files, known)
         summary.seconds_hand = time.monotonic() - start
-        saved.write_text(json.dumps({"seconds": summary.seconds_hand,
-                                     "results": [[hm.path, hm.old, hm.new, st] for hm, st in summary.hand]}),
-                         encoding="utf-8")
-    elif saved.exists():                                  # the hand mutants of an earlier run in this work dir
-        summary.hand, summary.seconds_hand = _saved_hand(saved)
+        earlier = {"seconds": summary.seconds_hand,
+                   "results": [[hm.path, hm.old, hm.new, st] for hm, st in summary.hand]}
+        saved.write_text(json.dumps(earlier), encoding="utf-8")
+    elif earlier:                                         # the hand mutants of an earlier run: work dir or record
+        summary.hand, summary.seconds_hand = _saved_hand(earlier)
+    if not args.only:
+        save_records(args.results, records, earlier)
     command = "nice python benchmarks/mutation.py" + f" --max-children {args.max_children}" + "".join(
         f" --stage {name}" for name in args.stage or ()) + (
         f" --minutes {args.minutes:g}" if args.minutes else "") + (" --resume" if args.resume else "") + (
