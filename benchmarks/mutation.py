@@ -845,8 +845,9 @@ def load_records(path: Path) -> tuple[dict[str, StageRecord], dict | None]:
 
 
 def save_records(path: Path, stages: dict[str, StageRecord], hand: dict | None) -> None:
-    data = {"about": "benchmarks/mutation.py's record of every mutant's result per stage (mutation.md is made "
-                     "from it); one letter per mutant: " + ", ".join(f"{c} {s}" for s, c in STATUS_CODE.items()),
+    data = {"about": "benchmarks/mutation.py's record of every mutant's result per stage, which its runs render "
+                     "and --resume goes on from; status: one letter per mutant __mutmut_1, 2, …: "
+                     + ", ".join(f"{c} {s}" for s, c in STATUS_CODE.items()),
             "stages": {name: {"commit": r.commit, "seconds": round(r.seconds, 1), "stopped": r.stopped,
                               "only_mutate": r.only_mutate, "tests": r.tests, "status": encode_status(r.status),
                               "diffs": dict(sorted(r.diffs.items()))}
