@@ -1,6 +1,6 @@
 """crosscheck.report: each report marks an injected failure, and the CLI exits 1 naming it; the
-committed reports are a fresh run (the verdict of every claim, the text up to its numbers, and the
-same bytes from a second process)."""
+committed reports are a fresh run (the verdict of every claim, the text up to its numbers); worker
+processes give the bytes of this one, and every build and render runs on one BLAS thread."""
 import dataclasses
 import json
 import math

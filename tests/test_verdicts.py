@@ -1,6 +1,6 @@
 """crosscheck.verdicts: each report's claims and their verdicts, words not numbers, one per claim id,
-a verdict that follows its claim, and the same verdicts under other BLAS kernels (one BLAS thread:
-tests/test_report.py, the same bytes)."""
+a verdict that follows its claim, and the same verdicts under other BLAS kernels (the BLAS thread
+count, which the reports fix at one: tests/test_report.py)."""
 import dataclasses
 import json
 import os
