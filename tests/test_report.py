@@ -300,7 +300,9 @@ def test_every_report_is_built_and_rendered_on_one_blas_thread(monkeypatch, tmp_
     """No figure can depend on a machine's core count: a build in this process, a worker's task
     (`_task`, what each worker process runs) and the render all run on `report.BLAS_THREADS`
     thread, whatever the caller set, and the environment section says so."""
+    import importlib
     import threadpoolctl
+    importlib.import_module("scipy.linalg")      # its own OpenBLAS: under the outer limit too, whatever the cores
     assert report.BLAS_THREADS == 1
     seen: dict[str, list] = {"build": [], "write": []}
 
