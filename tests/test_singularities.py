@@ -1,6 +1,7 @@
 import dataclasses
 import math
 import re
+import warnings
 
 import mpmath
 import numpy as np
@@ -528,18 +529,30 @@ def test_double_star_roots_are_the_printed_pair(name, rng):
         assert resid.max() <= 1e-12, (k, resid.max())
 
 
-@pytest.mark.parametrize("name", list(ARMS))
+#: ARMS and two more: 0 < l₃ ≤ 1 mm (the l₃ > 0 branch of the formula), and an arm whose discriminant
+#: is exactly 0 at θ'₂ = π/2 (l₃² + λ₄² = 25 = (l₂ − l₁)², sin(π/2) = 1 in floats): one double root.
+ONE_THETA2_ARMS = ARMS | {
+    "l3_short": ri.Robot(l1=150.0, l2=825.0, l3=0.5, lambda1=550.0, lambda4=625.0, lambda6=110.0),
+    "tangent_at_pi_2": ri.Robot(l1=595.0, l2=600.0, l3=3.0, lambda1=500.0, lambda4=4.0, lambda6=80.0),
+}
+
+
+@pytest.mark.parametrize("name", list(ONE_THETA2_ARMS))
 def test_one_theta2_gives_the_bits_of_a_batch(name, rng):
     """One θ'₂ (each guard test of Section 5) is computed on scalars, a batch on arrays: the same
-    bits, NaN where no real root exists, on every sign branch of the formula."""
-    robot = ARMS[name]
+    bits, NaN where no real root exists (without a warning, as the batch), on every branch."""
+    robot = ONE_THETA2_ARMS[name]
     theta2 = np.concatenate([rng.uniform(-4.0, 4.0, 300), [0.0, -0.0, math.pi / 2, -math.pi / 2]])
     batch = ri.singular_theta3_double_star(robot, theta2)
-    for t2, roots in zip(theta2, batch):
-        one = ri.singular_theta3_double_star(robot, t2)
-        assert one.shape == (2,) and np.array_equal(one, roots, equal_nan=True), (t2, one, roots)
-        assert np.array_equal(one[~np.isnan(one)].view(np.uint64), roots[~np.isnan(roots)].view(np.uint64))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for t2, roots in zip(theta2, batch):
+            one = ri.singular_theta3_double_star(robot, t2)
+            assert one.shape == (2,) and np.array_equal(one, roots, equal_nan=True), (t2, one, roots)
+            assert np.array_equal(one[~np.isnan(one)].view(np.uint64), roots[~np.isnan(roots)].view(np.uint64))
     assert np.isnan(batch).any() and not np.isnan(batch).all()     # both cases met
+    if name == "tangent_at_pi_2":
+        assert ri.theta3_double_star_discriminant(robot, math.pi / 2) == 0.0 and not np.isnan(batch[-2]).any()
 
 
 def test_double_star_roots_of_a_short_l3_where_the_printed_denominator_vanishes():
