@@ -407,6 +407,17 @@ VERDICTS: dict[str, str] = {
         'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
     'ref_impl.ik.section5.x_outside_limits: outside = np.flatnonzero((theta <= lim[:, 0]) | (theta > lim[:, 1]))':
         'equivalent in practice: the two comparisons differ only where two computed floats are bit-for-bit equal',
+    'ref_impl.ik.rotations.x__rotation_log_one: if cos <= ROTATION_LOG_NEAR_PI_COS:           # below −1 by rounding too: the batch\'s branch at π':
+        'equivalent: at cos equal to the threshold the batch path it hands over to takes its regular branch '
+        '(cos < threshold there), the same operations on the same values as this one\'s',
+    'ref_impl.ik.rotations.x__rotation_log_one: s = np.linalg.norm(w, axis=None)':
+        'equivalent on this machine: for a 3-vector, numpy\'s norm without an axis (a dot product) and with '
+        'axis=-1 (a reduction of squares, as the batch) gave the same bits on 200 000 random vectors; the '
+        'single path keeps the batch\'s form, so that no BLAS can make them differ',
+    'ref_impl.ik.rotations.x__rotation_log_one: s = np.linalg.norm(w, )':
+        'equivalent on this machine: the same as axis=None (see there)',
+    'ref_impl.ik.rotations.x__rotation_log_one: return w * (np.arctan2(s, cos) / s if s > 0 else 2.0)':
+        'equivalent: s = |w| = 0 means w = 0 (signs of zero kept by any finite factor), so w·2 = w·1',
     'ref_impl.ik.rotations.x_pose_error_unchecked: dp = np.einsum("...KI,...K->...I", R, T_target[..., :3, 3] - T[..., :3, 3])':
         'equivalent: einsum subscripts are labels; upper-case letters name the same contraction',
     'ref_impl.ik.rotations.x_rotation_log_unchecked: axis *= np.where(np.sum(axis * w[near_pi], +1, keepdims=True) < 0, -1.0, 1.0)':
