@@ -19,7 +19,8 @@ from crosscheck import report
 from crosscheck.compare import suite
 from crosscheck.ik import truth
 from crosscheck.failures import Failure
-from crosscheck.render import ENVIRONMENT_HEADING, Report, numerical_environment, crosscheck as render_crosscheck, robots as render_robots
+from crosscheck.render import (ENVIRONMENT_HEADING, Report, crosscheck as render_crosscheck, numerical_environment,
+                                robots as render_robots)
 from crosscheck.__main__ import main
 
 
