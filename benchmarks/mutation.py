@@ -1006,16 +1006,9 @@ def stage_dirs(work: Path) -> list[tuple[Path, tuple[str, ...]]]:
     return [(work / st.name, st.globs) for st in STAGES if (work / st.name / "mutants").is_dir()]
 
 
-def read_results(work: Path, diffs: bool = True, globs: tuple[str, ...] | None = None) -> list[Mutant]:
-    """Every selected mutant's status (and, with diffs, each undetected one's diff and verdict), over
-    the stages run in `work` (or, given globs, of the one stage whose directory `work` is)."""
-    if globs is None:
-        out = []
-        for d, g in stage_dirs(work):
-            for m in read_results(d, diffs, g):
-                m.stage = "all" if d == work else d.name
-                out.append(m)
-        return out
+def read_results(work: Path, globs: tuple[str, ...], diffs: bool = True, stage: str = "") -> list[Mutant]:
+    """Every mutant of `globs` in the stage whose work directory `work` is (named `stage`): its status
+    and, with diffs, each undetected one's diff and verdict."""
     out = subprocess.run([*_mutmut(), "results", "--all", "true"], cwd=work, env=_env(), capture_output=True,
                          text=True, check=True).stdout
     mutants = []
@@ -1025,7 +1018,7 @@ def read_results(work: Path, diffs: bool = True, globs: tuple[str, ...] | None =
             name = m.group(1)
             function = name.rsplit("__mutmut_", 1)[0]
             module = _module(function)
-            mutants.append(Mutant(name, m.group(2).strip(), function, module))
+            mutants.append(Mutant(name, m.group(2).strip(), function, module, stage=stage))
     if not mutants:
         raise SystemExit(f"no mutmut results for the selection in {work}:\n{out[-2000:]}")
     if not diffs:
@@ -1247,7 +1240,7 @@ def main(argv: list[str] | None = None) -> int:
             if args.resume and (sdir / "mutants").is_dir():
                 # the stage goes on in its own copy, whose commit its tree.json names (whatever the tree is now)
                 before, _, commit = stage_record(work, sdir)
-                names = not_run_names(merged(read_results(sdir, diffs=False, globs=stage.globs),
+                names = not_run_names(merged(read_results(sdir, stage.globs, diffs=False),
                                              records.get(stage.name), commit))
             elif args.resume and stage.name in records:
                 # its directory is gone with an earlier checkout: a fresh copy of its commit, the rest by name
@@ -1272,10 +1265,7 @@ def main(argv: list[str] | None = None) -> int:
             mutmut_config = tomllib.loads((d / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["mutmut"]
             summary.tests[name] = mutmut_config["pytest_add_cli_args_test_selection"]
             summary.seconds[name], stopped, summary.commits[name] = stage_record(work, d)
-            mutants = read_results(d, globs=globs)
-            for m in mutants:
-                m.stage = name
-            mutants = merged(mutants, records.get(name), summary.commits[name])
+            mutants = merged(read_results(d, globs, stage=name), records.get(name), summary.commits[name])
             records[name] = StageRecord(summary.commits[name], summary.seconds[name], stopped,
                                         mutmut_config["only_mutate"], summary.tests[name],
                                         {m.name: m.status for m in mutants}, {m.name: m.diff for m in mutants if m.diff})
