@@ -1,6 +1,7 @@
 """Mutation testing of ref_impl and of the cross-check's verdicts; writes benchmarks/mutation.md.
 
     nice python benchmarks/mutation.py [--max-children N] [--minutes M] [--resume] [--keep] [--skip-hand]
+    nice python benchmarks/mutation.py --stage verify --recheck [--minutes M] [--skip-hand]
 
 What it does, with nothing to do by hand:
 
@@ -43,7 +44,10 @@ another): per stage, the commit it copied, its time, the files and tests, each m
 and the diff of each one not detected.  The work directory goes with the checkout; the record does not:
 a stage without a directory is rendered from it, and --resume recreates the stage's copy from its
 commit (git archive) and runs only the mutants the record has not, so that a stage longer than one
-sitting is finished over several.
+sitting is finished over several.  --recheck --stage NAME runs again, in a copy of the current commit's
+tree (its tests), the mutants the record has as not detected (survived, no tests, ...), if the stage's
+mutated files are those of the recorded commit byte for byte (else its mutants are not the record's);
+the others keep their status, and the record names the earlier commits whose results it keeps.
 """
 from __future__ import annotations
 
@@ -633,6 +637,8 @@ VERDICTS: dict[str, str] = {
 STATUS_DETECTED = {"killed", "timeout", "caught by type check"}
 #: What `mutmut results` says of a mutant a stopped run did not finish: neither detected nor survived.
 STATUS_NOT_RUN = {"not checked", "check was interrupted by user"}
+#: run, and not detected: what --recheck runs again
+STATUS_UNDETECTED = {"survived", "no tests", "suspicious", "segfault", "skipped"}
 #: Verdict prefixes: "equivalent: why" (no test can tell), "message: ..." (the mutant changes only the
 #: characters of an error message, which tests match by content, not byte for byte).
 EQUIVALENT, MESSAGE = "equivalent", "message"
@@ -727,6 +733,9 @@ class Summary:
     stopped_stages: list[str] = field(default_factory=list)
     #: per stage: the commit whose tree it copied ("+changes": with uncommitted changes), its mutmut time [s]
     commits: dict[str, str] = field(default_factory=dict)
+    #: per stage: the earlier commits with the same mutated files whose results of the mutants it did
+    #: not run again it keeps (--recheck)
+    same_as: dict[str, list[str]] = field(default_factory=dict)
     seconds: dict[str, float] = field(default_factory=dict)
     seconds_hand: float = 0.0
     #: per stage (its work directory's name), the test files run against its mutants
@@ -775,13 +784,13 @@ def _check_selection(config: dict) -> None:
         raise SystemExit(f"SELECTION and [tool.mutmut] only_mutate disagree: {sorted(uncovered | (globbed - modules))}")
 
 
-def not_run_names(mutants: list[Mutant]) -> list[str]:
+def not_run_names(mutants: list[Mutant], statuses: frozenset[str] | set[str] = STATUS_NOT_RUN) -> list[str]:
     """The mutmut names (or globs, "function__mutmut_*", where every mutant of a function is left) of the
-    mutants not run: few enough arguments for one command line."""
+    mutants not run (or of those whose status is in `statuses`): few enough arguments for one command line."""
     left = collections.defaultdict(list)
     total = collections.Counter(m.function for m in mutants)
     for m in mutants:
-        if m.status in STATUS_NOT_RUN:
+        if m.status in statuses:
             left[m.function].append(m.name)
     return [f"{fn}__mutmut_*" if len(names) == total[fn] else name
             for fn, names in left.items() for name in (names[:1] if len(names) == total[fn] else names)]
@@ -797,6 +806,12 @@ def stage_record(work: Path, stage_dir: Path) -> tuple[float, bool, str]:
     tree = next((f for f in (stage_dir / "tree.json", work / "tree.json") if f.exists()), None)
     commit = json.loads(tree.read_text(encoding="utf-8"))["commit"] if tree is not None else "unknown"
     return seconds, t.get("stopped", False), commit
+
+
+def same_mutants_as(stage_dir: Path) -> tuple[str, ...]:
+    """The earlier commits whose results of the same mutated files a stage's copy keeps (its tree.json)."""
+    tree = stage_dir / "tree.json"
+    return tuple(json.loads(tree.read_text(encoding="utf-8")).get("same_mutants_as", [])) if tree.exists() else ()
 
 
 # -- the record that outlives the work directory -----------------------------------------------------
@@ -826,6 +841,9 @@ class StageRecord:
     tests: list[str]
     status: dict[str, str]
     diffs: dict[str, str]
+    #: earlier commits whose trees hold the same mutated files, byte for byte: the mutants a --recheck
+    #: did not run again keep the status those trees' tests gave them
+    same_mutants_as: list[str] = field(default_factory=list)
 
 
 def encode_status(status: dict[str, str]) -> dict[str, str]:
@@ -851,7 +869,8 @@ def load_records(path: Path) -> tuple[dict[str, StageRecord], dict | None]:
         return {}, None
     data = json.loads(path.read_text(encoding="utf-8"))
     stages = {name: StageRecord(st["commit"], st["seconds"], st["stopped"], st["only_mutate"], st["tests"],
-                                decode_status(st["status"]), st["diffs"]) for name, st in data["stages"].items()}
+                                decode_status(st["status"]), st["diffs"], st.get("same_mutants_as", []))
+              for name, st in data["stages"].items()}
     return stages, data.get("hand")
 
 
@@ -860,17 +879,21 @@ def save_records(path: Path, stages: dict[str, StageRecord], hand: dict | None) 
                      "and --resume goes on from; status: one letter per mutant __mutmut_1, 2, …: "
                      + ", ".join(f"{c} {s}" for s, c in STATUS_CODE.items()),
             "stages": {name: {"commit": r.commit, "seconds": round(r.seconds, 1), "stopped": r.stopped,
-                              "only_mutate": r.only_mutate, "tests": r.tests, "status": encode_status(r.status),
+                              "only_mutate": r.only_mutate, "tests": r.tests,
+                              **({"same_mutants_as": r.same_mutants_as} if r.same_mutants_as else {}),
+                              "status": encode_status(r.status),
                               "diffs": dict(sorted(r.diffs.items()))}
                        for name, r in sorted(stages.items())},
             "hand": hand}
     path.write_text(json.dumps(data, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
 
 
-def merged(fresh: list[Mutant], record: StageRecord | None, commit: str) -> list[Mutant]:
+def merged(fresh: list[Mutant], record: StageRecord | None, commit: str, same_as: tuple[str, ...] = ()
+           ) -> list[Mutant]:
     """A stage's mutants as its work directory has them, each one it did not run (a resumed copy runs only
-    those the record had not) given the record's status and diff, if the record is of the same commit."""
-    if record is None or record.commit != commit:
+    those the record had not; a rechecked one, those no test had detected) given the record's status and
+    diff, if the record is of the same commit or of one in `same_as` (the same mutated files)."""
+    if record is None or (record.commit != commit and record.commit not in same_as):
         return fresh
     for m in fresh:
         if m.status in STATUS_NOT_RUN and record.status.get(m.name, m.status) not in STATUS_NOT_RUN:
@@ -891,9 +914,10 @@ def recorded_mutants(name: str, record: StageRecord) -> list[Mutant]:
     return out
 
 
-def recreate_stage(sdir: Path, record: StageRecord) -> None:
+def recreate_stage(sdir: Path, record: StageRecord, same_as: list[str] | None = None) -> None:
     """The stage's work directory afresh: the tree of the commit it copied (git archive), its files to
-    mutate and its tests, as the record names them."""
+    mutate and its tests, as the record names them; `same_as`: the earlier commits with the same mutated
+    files whose results it keeps (tree.json, for `merged`)."""
     if record.commit.endswith("+changes") or record.commit == "unknown":
         raise SystemExit(f"{sdir.name}: the record's run copied a tree with uncommitted changes "
                          f"({record.commit}): it cannot be resumed; run the stage afresh")
@@ -907,7 +931,25 @@ def recreate_stage(sdir: Path, record: StageRecord) -> None:
     subprocess.run(["tar", "-x", "-C", str(sdir)], input=archive.stdout, check=True)
     write_config(sdir, "only_mutate", record.only_mutate)
     write_config(sdir, "pytest_add_cli_args_test_selection", record.tests)
-    (sdir / "tree.json").write_text(json.dumps({"commit": record.commit}), encoding="utf-8")
+    (sdir / "tree.json").write_text(json.dumps({"commit": record.commit, "same_mutants_as": same_as or
+                                                record.same_mutants_as}), encoding="utf-8")
+
+
+def recheck_record(record: StageRecord, head: str) -> StageRecord:
+    """The record to recheck at commit `head`: the same stage, copied from `head`, whose mutated files
+    must be those of the record's commit byte for byte (else its mutants are not the record's)."""
+    if head.endswith("+changes") or head == "unknown":
+        raise SystemExit(f"--recheck: the tree has uncommitted changes ({head}); commit them first")
+    diff = subprocess.run(["git", "diff", "--name-only", record.commit, head, "--", *record.only_mutate],
+                          cwd=ROOT, capture_output=True, text=True)
+    if diff.returncode != 0:
+        raise SystemExit(f"--recheck: git diff {record.commit} {head} failed: {diff.stderr.strip()[-300:]}")
+    if diff.stdout.strip():
+        raise SystemExit(f"--recheck: the mutated files differ between {record.commit} and {head} "
+                         f"({', '.join(diff.stdout.split())}): run the stage afresh")
+    same = list(dict.fromkeys([*record.same_mutants_as, record.commit]))
+    return StageRecord(head, record.seconds, record.stopped, record.only_mutate, record.tests, record.status,
+                       record.diffs, [c for c in same if c != head])
 
 
 def _commit() -> str:
@@ -1133,8 +1175,11 @@ def render(summary: Summary, command: str) -> str:
         "Tests run against each mutant (`pytest -x` with " + " ".join(f"`{a}`" for a in _config().get("pytest_add_cli_args", []))
         + "), per stage (one mutmut run each, `STAGES`):",
         "",
-        *(f"- {name} (the tree of commit {summary.commits.get(name, 'unknown')}, mutmut "
-          f"{summary.seconds.get(name, 0.0) / 60:.1f} min; its modules: "
+        *(f"- {name} (the tree of commit {summary.commits.get(name, 'unknown')}"
+          + (f"; the mutants it did not run again keep the results of the trees of "
+             f"{', '.join(summary.same_as[name])}, whose mutated files are the same byte for byte"
+             if summary.same_as.get(name) else "")
+          + f", mutmut {summary.seconds.get(name, 0.0) / 60:.1f} min; its modules: "
           f"{', '.join(sorted({m.module for m in mutants if m.stage == name}))}): "
           + ", ".join(f"`{t}`" for t in tests) + "." for name, tests in summary.tests.items()),
         *(f"- {st.name}: **not run** in this work directory; its modules are not in the table below."
@@ -1195,6 +1240,21 @@ def _saved_hand(data: dict) -> tuple[list[tuple[HandMutant, str]], float]:
     return [(by_edit[(p, o, n)], st) for p, o, n, st in data["results"] if (p, o, n) in by_edit], data["seconds"]
 
 
+def fold_stage(work: Path, d: Path, globs: tuple[str, ...], name: str, records: dict[str, StageRecord]
+               ) -> list[Mutant]:
+    """Stage `name`'s mutants as its work directory `d` has them, with what it did not run from the record,
+    and the record of the stage (records[name]) rewritten from them."""
+    mutmut_config = tomllib.loads((d / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["mutmut"]
+    seconds, stopped, commit = stage_record(work, d)
+    same = same_mutants_as(d)
+    mutants = merged(read_results(d, globs, stage=name), records.get(name), commit, same)
+    records[name] = StageRecord(commit, seconds, stopped, mutmut_config["only_mutate"],
+                                mutmut_config["pytest_add_cli_args_test_selection"],
+                                {m.name: m.status for m in mutants}, {m.name: m.diff for m in mutants if m.diff},
+                                list(same))
+    return mutants
+
+
 def main(argv: list[str] | None = None) -> int:
     global STAGES, SELECTION
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -1209,6 +1269,9 @@ def main(argv: list[str] | None = None) -> int:
                     "selected mutant again; the hand mutants' results are kept with --skip-hand or --rerun-survivors)")
     ap.add_argument("--resume", action="store_true", help="go on with the mutants a stopped run in --workdir did not "
                     "run (the tree must be the one it copied); implies --keep")
+    ap.add_argument("--recheck", action="store_true", help="run again, in a copy of this commit's tree (with its "
+                    "tests), the mutants of each --stage that the record has as not detected, if the stage's mutated "
+                    "files are those of the recorded commit byte for byte; the others keep the record's status")
     ap.add_argument("--skip-hand", action="store_true",
                     help="do not run the hand mutants (reuse an earlier run's in --workdir, if any)")
     ap.add_argument("--stage", action="append", choices=[st.name for st in STAGES],
@@ -1229,6 +1292,8 @@ def main(argv: list[str] | None = None) -> int:
     work = args.workdir.resolve()
     summary = Summary()
     records, hand_record = load_records(args.results) if not args.only else ({}, None)
+    if args.recheck and (args.resume or args.only or args.report_only or not args.stage):
+        ap.error("--recheck goes with --stage, and without --resume, --only or --report-only")
     if not args.report_only:
         if work.exists() and not args.keep and not args.resume:
             shutil.rmtree(work)
@@ -1237,11 +1302,20 @@ def main(argv: list[str] | None = None) -> int:
             if args.stage and stage.name not in args.stage:
                 continue
             sdir = work / stage.name
-            if args.resume and (sdir / "mutants").is_dir():
+            if args.recheck:
+                if stage.name not in records:
+                    raise SystemExit(f"--recheck: {args.results} has no record of stage {stage.name}")
+                if (sdir / "mutants").is_dir():          # what its directory has, into the record first
+                    fold_stage(work, sdir, stage.globs, stage.name, records)
+                record = recheck_record(records[stage.name], _commit())
+                recreate_stage(sdir, record)
+                before = record.seconds
+                names = not_run_names(recorded_mutants(stage.name, record), STATUS_UNDETECTED)
+            elif args.resume and (sdir / "mutants").is_dir():
                 # the stage goes on in its own copy, whose commit its tree.json names (whatever the tree is now)
                 before, _, commit = stage_record(work, sdir)
                 names = not_run_names(merged(read_results(sdir, stage.globs, diffs=False),
-                                             records.get(stage.name), commit))
+                                             records.get(stage.name), commit, same_mutants_as(sdir)))
             elif args.resume and stage.name in records:
                 # its directory is gone with an earlier checkout: a fresh copy of its commit, the rest by name
                 recreate_stage(sdir, records[stage.name])
@@ -1256,23 +1330,20 @@ def main(argv: list[str] | None = None) -> int:
                 names = list(stage.globs)
             took, stopped = run_mutmut(sdir, args.max_children, args.minutes, names, stage.compiled_ik) if names else (
                 0.0, False)
+            if args.recheck:                        # the mutants it left for --resume are still to run
+                stopped = stopped or records[stage.name].stopped
             (sdir / "timing.json").write_text(json.dumps({"seconds": before + took, "stopped": stopped}),
                                               encoding="utf-8")
     dirs = {(d.name if d != work else "all"): (d, globs) for d, globs in stage_dirs(work)}
     for name in [*dirs, *(n for n in records if n not in dirs)]:
         if name in dirs:                                  # its work directory, what it did not run from the record
             d, globs = dirs[name]
-            mutmut_config = tomllib.loads((d / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["mutmut"]
-            summary.tests[name] = mutmut_config["pytest_add_cli_args_test_selection"]
-            summary.seconds[name], stopped, summary.commits[name] = stage_record(work, d)
-            mutants = merged(read_results(d, globs, stage=name), records.get(name), summary.commits[name])
-            records[name] = StageRecord(summary.commits[name], summary.seconds[name], stopped,
-                                        mutmut_config["only_mutate"], summary.tests[name],
-                                        {m.name: m.status for m in mutants}, {m.name: m.diff for m in mutants if m.diff})
+            mutants = fold_stage(work, d, globs, name, records)
         else:                                             # the record alone: its directory went with a checkout
-            r = records[name]
-            summary.tests[name], summary.seconds[name], summary.commits[name], stopped = r.tests, r.seconds, r.commit, r.stopped
-            mutants = recorded_mutants(name, r)
+            mutants = recorded_mutants(name, records[name])
+        r = records[name]
+        summary.tests[name], summary.seconds[name], summary.commits[name], stopped = r.tests, r.seconds, r.commit, r.stopped
+        summary.same_as[name] = r.same_mutants_as
         summary.mutants += mutants
         if stopped:
             summary.stopped_stages.append(name)
@@ -1295,7 +1366,8 @@ def main(argv: list[str] | None = None) -> int:
     command = "nice python benchmarks/mutation.py" + f" --max-children {args.max_children}" + "".join(
         f" --stage {name}" for name in args.stage or ()) + (
         f" --minutes {args.minutes:g}" if args.minutes else "") + (" --resume" if args.resume else "") + (
-        " --keep" if args.keep and not args.resume else "") + (" --rerun-survivors" if args.rerun_survivors else "")
+        " --keep" if args.keep and not args.resume else "") + (" --rerun-survivors" if args.rerun_survivors else "") + (
+        " --recheck" if args.recheck else "")
     # --rerun-survivors: only the hand mutants that had survived ran again
     args.out.write_text(render(summary, command), encoding="utf-8")
     c = score(summary.mutants, summary.hand)
