@@ -45,13 +45,15 @@ and the diff of each one not detected.  The work directory goes with the checkou
 a stage without a directory is rendered from it, and --resume recreates the stage's copy from its
 commit (git archive) and runs only the mutants the record has not, so that a stage longer than one
 sitting is finished over several.  --recheck --stage NAME runs again, in a copy of the current commit's
-tree (its tests), the mutants the record has as not detected (survived, no tests, ...), if the stage's
-mutated files are those of the recorded commit byte for byte (else its mutants are not the record's);
-the others keep their status, and the record names the earlier commits whose results it keeps.
+tree (its tests), the mutants the record has as not detected (survived, no tests, ...) and every mutant
+of a function whose source differs from the recorded commit's (of a whole file, where it differs outside
+its functions: those mutants are not the record's); the others keep their status, and the record names
+the earlier commits whose results it keeps.
 """
 from __future__ import annotations
 
 import argparse
+import ast
 import collections
 import fnmatch
 import json
@@ -935,21 +937,68 @@ def recreate_stage(sdir: Path, record: StageRecord, same_as: list[str] | None = 
                                                 record.same_mutants_as}), encoding="utf-8")
 
 
-def recheck_record(record: StageRecord, head: str) -> StageRecord:
-    """The record to recheck at commit `head`: the same stage, copied from `head`, whose mutated files
-    must be those of the record's commit byte for byte (else its mutants are not the record's)."""
+def _functions(text: str, module: str) -> tuple[dict[str, str], str]:
+    """({mutmut function name: its source, decorators included}, the rest of the file): the top-level
+    functions (module.x_name) and the methods (module.xǁClassǁname) mutmut mutates, and every other
+    line but the blank ones."""
+    lines = text.splitlines(keepends=True)
+    spans: dict[str, tuple[int, int]] = {}
+
+    def first_line(node) -> int:
+        return min([node.lineno, *(d.lineno for d in node.decorator_list)])
+
+    for node in ast.parse(text).body:
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            spans[f"{module}.x_{node.name}"] = (first_line(node), node.end_lineno)
+        elif isinstance(node, ast.ClassDef):
+            for item in node.body:
+                if isinstance(item, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                    spans[f"{module}.xǁ{node.name}ǁ{item.name}"] = (first_line(item), item.end_lineno)
+    inside = {i for a, b in spans.values() for i in range(a, b + 1)}
+    return ({name: "".join(lines[a - 1:b]) for name, (a, b) in spans.items()},
+            "".join(ln for i, ln in enumerate(lines, start=1) if i not in inside and ln.strip()))
+
+
+def changed_functions(old: str, new: str, files: list[str]) -> set[str]:
+    """The mutmut names of the functions of `files` whose source differs between commits `old` and
+    `new`, as globs: "module.x_f" for a function, "module.*" for every function of a file that differs
+    outside its functions (its imports, constants or classes' other lines reach every mutant)."""
+    changed: set[str] = set()
+    for f in files:
+        texts = []
+        for commit in (old, new):
+            show = subprocess.run(["git", "show", f"{commit}:{f}"], cwd=ROOT, capture_output=True, text=True)
+            if show.returncode != 0:
+                raise SystemExit(f"--recheck: git show {commit}:{f} failed: {show.stderr.strip()[-300:]}")
+            texts.append(show.stdout)
+        if texts[0] == texts[1]:
+            continue
+        module = f.removesuffix(".py").removesuffix("/__init__").replace("/", ".")
+        (fa, rest_a), (fb, rest_b) = (_functions(t, module) for t in texts)
+        if rest_a != rest_b:
+            changed.add(f"{module}.*")
+        else:
+            changed |= {name for name in fa.keys() | fb.keys() if fa.get(name) != fb.get(name)}
+    return changed
+
+
+def _of(mutant: str, functions: set[str]) -> bool:
+    function = mutant.rsplit("__mutmut_", 1)[0]
+    return any(function == g or (g.endswith(".*") and function.startswith(g[:-1])) for g in functions)
+
+
+def recheck_record(record: StageRecord, head: str) -> tuple[StageRecord, set[str]]:
+    """(the record to recheck at commit `head`, the functions to run afresh): the same stage, copied
+    from `head`; the mutants of a function whose source differs from the record's commit
+    (`changed_functions`) are not the record's: they leave the record and all run again."""
     if head.endswith("+changes") or head == "unknown":
         raise SystemExit(f"--recheck: the tree has uncommitted changes ({head}); commit them first")
-    diff = subprocess.run(["git", "diff", "--name-only", record.commit, head, "--", *record.only_mutate],
-                          cwd=ROOT, capture_output=True, text=True)
-    if diff.returncode != 0:
-        raise SystemExit(f"--recheck: git diff {record.commit} {head} failed: {diff.stderr.strip()[-300:]}")
-    if diff.stdout.strip():
-        raise SystemExit(f"--recheck: the mutated files differ between {record.commit} and {head} "
-                         f"({', '.join(diff.stdout.split())}): run the stage afresh")
+    changed = changed_functions(record.commit, head, record.only_mutate)
     same = list(dict.fromkeys([*record.same_mutants_as, record.commit]))
-    return StageRecord(head, record.seconds, record.stopped, record.only_mutate, record.tests, record.status,
-                       record.diffs, [c for c in same if c != head])
+    keep = [m for m in record.status if not _of(m, changed)]
+    return StageRecord(head, record.seconds, record.stopped, record.only_mutate, record.tests,
+                       {m: record.status[m] for m in keep}, {m: d for m, d in record.diffs.items() if m in keep},
+                       [c for c in same if c != head]), changed
 
 
 def _commit() -> str:
@@ -1270,8 +1319,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--resume", action="store_true", help="go on with the mutants a stopped run in --workdir did not "
                     "run (the tree must be the one it copied); implies --keep")
     ap.add_argument("--recheck", action="store_true", help="run again, in a copy of this commit's tree (with its "
-                    "tests), the mutants of each --stage that the record has as not detected, if the stage's mutated "
-                    "files are those of the recorded commit byte for byte; the others keep the record's status")
+                    "tests), the mutants of each --stage that the record has as not detected, and all those of the "
+                    "functions whose source differs from the recorded commit's; the others keep the record's status")
     ap.add_argument("--skip-hand", action="store_true",
                     help="do not run the hand mutants (reuse an earlier run's in --workdir, if any)")
     ap.add_argument("--stage", action="append", choices=[st.name for st in STAGES],
@@ -1307,10 +1356,12 @@ def main(argv: list[str] | None = None) -> int:
                     raise SystemExit(f"--recheck: {args.results} has no record of stage {stage.name}")
                 if (sdir / "mutants").is_dir():          # what its directory has, into the record first
                     fold_stage(work, sdir, stage.globs, stage.name, records)
-                record = recheck_record(records[stage.name], _commit())
+                record, changed = recheck_record(records[stage.name], _commit())
+                records[stage.name] = record
                 recreate_stage(sdir, record)
                 before = record.seconds
-                names = not_run_names(recorded_mutants(stage.name, record), STATUS_UNDETECTED)
+                names = [*not_run_names(recorded_mutants(stage.name, record), STATUS_UNDETECTED),
+                         *(g if g.endswith("*") else f"{g}__mutmut_*" for g in sorted(changed))]
             elif args.resume and (sdir / "mutants").is_dir():
                 # the stage goes on in its own copy, whose commit its tree.json names (whatever the tree is now)
                 before, _, commit = stage_record(work, sdir)
