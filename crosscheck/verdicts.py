@@ -46,7 +46,8 @@ def crosscheck(result) -> dict[str, str]:
     out: dict[str, str] = {}
     for res in result.family + result.arms:
         out.update(_crosscheck_result(res.robot, res))
-    out["analytic truth"] = _word(not result.truth.failures, AGREES, DISAGREES)
+    out["analytic truth"] = (NOT_JUDGED if result.truth is None                 # None without OPW
+                             else _word(not result.truth.failures, AGREES, DISAGREES))
     return out
 
 
@@ -66,7 +67,7 @@ def singularities(result) -> dict[str, str]:
 def ik(result) -> dict[str, str]:
     out = {f"{r.scenario} / {r.method}": _word(r.success, SOLVED, STOPPED) for r in result.scenarios.records}
     out.update({f"{t.scenario} / {t.method}: within the paper's budget": _word(t.within_paper_budget, HOLDS, FAILS)
-                for t in result.truth})
+                for t in result.truth or ()})                                 # None without OPW
     return out
 
 

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pytest
 
+import ref_impl as ri
 from crosscheck import report, verdicts
 
 #: The reports cheap enough to build here (the others are checked on the session's run, tests/test_report.py).
@@ -68,6 +69,112 @@ def test_the_file_has_one_claim_per_line_in_order():
     text = verdicts.dumps({"b": {"y": "holds", "x": "agrees"}, "a": {"z": "solved"}})
     assert json.loads(text) == {"a": {"z": "solved"}, "b": {"x": "agrees", "y": "holds"}}
     assert text.splitlines()[1:3] == [' "a": {', '  "z": "solved"'] and text.endswith("}\n")
+
+
+
+# -- the reports only a full build reaches, from small typed results ------------------------------
+
+def _record(ok: bool, robot: str = "irb1400", sample_set: str = "random"):
+    """A record of Pinocchio's DH path whose Jacobian is (ok) or is not within its tolerance."""
+    from crosscheck.compare import engine
+    return engine.Record(robot, "pinocchio", "dh", sample_set, 10, 1e-13, 1e-16, True,
+                         lin_max_mm=1e-13 if ok else 1e-6, lin_p99_mm=1e-13, ang_max=1e-16, ang_p99=1e-16,
+                         rel_fro_max=1e-16, det_lu_ratio_max=0.01, det_sv_ratio_max=0.01, lin_atol_mm=1e-11,
+                         ang_atol=1e-14, jacobian_compared=True)
+
+
+def _truth(*failures):
+    """The analytic truth of the cross-check as its verdict reads it: only whether it failed."""
+    from types import SimpleNamespace
+    return SimpleNamespace(failures=tuple(failures))
+
+
+def test_a_crosscheck_claim_is_each_comparison_of_the_family_and_the_arms_and_a_set_not_built_is_not_judged():
+    from crosscheck.compare import engine, samples, suite
+    from crosscheck.failures import Failure
+    family = engine.CrosscheckResult("irb1400", 1, 10, (_record(True), _record(False, sample_set="wrist")),
+                                     (samples.Unbuilt("shoulder", "no configuration within the limits"),))
+    arm = engine.CrosscheckResult("ur5", 1, 10, (_record(True, robot="ur5"),))
+    result = suite.CrosscheckReport((family,), (arm,), _truth())
+    assert verdicts.crosscheck(result) == {
+        "irb1400 irb1400/pinocchio/dh/random": verdicts.AGREES,
+        "irb1400 irb1400/pinocchio/dh/wrist": verdicts.DISAGREES,
+        "irb1400 shoulder": verdicts.NOT_JUDGED,
+        "ur5 ur5/pinocchio/dh/random": verdicts.AGREES,
+        "analytic truth": verdicts.AGREES}
+    refuted = dataclasses.replace(result, truth=_truth(Failure("2 samples outside every branch", "opw truth irb1400")))
+    assert verdicts.crosscheck(refuted)["analytic truth"] == verdicts.DISAGREES
+    assert verdicts.of("crosscheck", refuted)["failures of the suite"] == "2"
+
+
+def test_an_ik_claim_is_each_lin_of_each_method_solved_or_stopped_and_each_within_the_paper_s_budget_or_not():
+    from types import SimpleNamespace
+    from crosscheck.ik import scenarios, truth
+    records = (SimpleNamespace(scenario="through wrist", method="guarded", success=True),
+               SimpleNamespace(scenario="through wrist", method="plain", success=False))
+    rows = (truth.IKTruthRow("through wrist", "guarded", 40, 0.0, 0, 0, 0.0, True),
+            truth.IKTruthRow("random 0", "dls", 40, 0.0, 0, 0, 1.0, False))
+    v = verdicts.ik(scenarios.IKReport(SimpleNamespace(records=records), rows))
+    assert v == {"through wrist / guarded": verdicts.SOLVED, "through wrist / plain": verdicts.STOPPED,
+                 "through wrist / guarded: within the paper's budget": verdicts.HOLDS,
+                 "random 0 / dls: within the paper's budget": verdicts.FAILS}
+
+
+def test_an_ik_peers_claim_is_each_window_solved_or_stopped_but_one_decided_by_rounding_is_only_counted():
+    from types import SimpleNamespace
+    kr16 = ri.robots.catalogue()["kuka_kr16_2"]
+
+    def window(scenario, method, success, rounding):
+        return SimpleNamespace(scenario=scenario, method=method, success=success, decided_by_rounding=rounding)
+
+    records = (window("through wrist", "guarded", True, False), window("through wrist", "plain", False, False),
+               window("through elbow", "plain", False, True))
+    counts = {"plain | kuka_kr16_2 | through | of": 1, "plain | kuka_kr16_2 | through | decided by rounding": 1,
+              "plain | kuka_kr16_2 | through elbow | rounding from": 7}
+    result = SimpleNamespace(robots=(SimpleNamespace(robot=kr16, records=records),), counts=lambda: counts)
+    assert verdicts.ik_peers(result) == {
+        "kuka_kr16_2 through wrist / guarded": verdicts.SOLVED, "kuka_kr16_2 through wrist / plain": verdicts.STOPPED,
+        "plain | kuka_kr16_2 | through | of": "1", "plain | kuka_kr16_2 | through | decided by rounding": "1",
+        "plain | kuka_kr16_2 | through elbow | rounding from": "7"}
+
+
+def test_without_the_analytic_solver_the_truth_is_not_judged_and_no_budget_is_claimed():
+    """py-opw-kinematics is what the analytic truth needs: without it `build_truth` and the IK report's
+    truth rows are None, and the verdict layer says what it could not judge instead of failing."""
+    from types import SimpleNamespace
+    from crosscheck.compare import engine, suite
+    from crosscheck.ik import scenarios
+    family = engine.CrosscheckResult("irb1400", 1, 10, (_record(True),))
+    v = verdicts.of("crosscheck", suite.CrosscheckReport((family,), (), None))
+    assert v == {"irb1400 irb1400/pinocchio/dh/random": verdicts.AGREES, "analytic truth": verdicts.NOT_JUDGED,
+                 "failures of the suite": "0"}
+    records = (SimpleNamespace(scenario="through wrist", method="guarded", success=True),)
+    assert verdicts.ik(scenarios.IKReport(SimpleNamespace(records=records), None)) == {
+        "through wrist / guarded": verdicts.SOLVED}
+
+
+def test_a_catalogue_robot_s_claims_are_its_loci_its_crosscheck_and_its_vendor_chain():
+    from crosscheck.compare import engine, suite
+    robot = ri.robots.catalogue()["abb_irb2400"]
+    reach = ri.locus_reachability(robot)
+    assert [bool(reach[k]["reachable"]) for k in ("wrist", "elbow", "shoulder")] == [True, False, True]
+    agreeing = suite.RobotRow(robot, reach, engine.CrosscheckResult(robot.name, 1, 10, (_record(True, robot.name),)),
+                              0.0, 0.0, True)
+    refuted = suite.RobotRow(robot, reach, engine.CrosscheckResult(robot.name, 1, 10, (_record(False, robot.name),)),
+                             1.0, 1.0, False)
+    assert verdicts.robots(suite.RobotsReport((agreeing,))) == {
+        "abb_irb2400 wrist": verdicts.REACHABLE, "abb_irb2400 elbow": verdicts.UNREACHABLE,
+        "abb_irb2400 shoulder": verdicts.REACHABLE,
+        "abb_irb2400 crosscheck": verdicts.AGREES, "abb_irb2400 vendor chain": verdicts.AGREES}
+    v = verdicts.robots(suite.RobotsReport((refuted,)))
+    assert (v["abb_irb2400 crosscheck"], v["abb_irb2400 vendor chain"]) == (verdicts.DISAGREES, verdicts.DISAGREES)
+
+
+def test_a_proof_s_claim_carries_what_the_proof_found():
+    from crosscheck.paper import proofs
+    result = proofs.ProofsResult("symbolic", (proofs.Verdict("det ⁶J₆ (4.1)", "(4.1)", proofs.HOLDS, "0"),
+                                              proofs.Verdict("entry (2, 3) of (3.15)", "(3.15)", proofs.MISPRINT, "l3")))
+    assert verdicts.proofs(result) == {"det ⁶J₆ (4.1)": "holds", "entry (2, 3) of (3.15)": "misprint"}
 
 
 # -- the same verdicts under other numerical environments --------------------------------------------
