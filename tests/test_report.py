@@ -183,8 +183,10 @@ def test_the_named_reports_are_written_from_what_was_built_and_the_rest_built_he
 
 def test_report_builds_use_one_worker_per_core_this_process_may_run_on(monkeypatch):
     assert report.default_jobs() == len(os.sched_getaffinity(0))
-    monkeypatch.delattr(os, "sched_getaffinity")
+    monkeypatch.setattr(os, "sched_getaffinity", lambda pid: {0})     # pinned to one of three cores: one
     monkeypatch.setattr(os, "cpu_count", lambda: 3)
+    assert report.default_jobs() == 1
+    monkeypatch.delattr(os, "sched_getaffinity")                   # no affinity to ask: every core
     assert report.default_jobs() == 3
     monkeypatch.setattr(os, "cpu_count", lambda: None)                 # unknown: one
     assert report.default_jobs() == 1
@@ -198,6 +200,122 @@ def test_the_corpus_result_is_joined_from_its_rows_in_the_manifests_order():
         corpus.public_robots(corpus.CORPUS, rows[::-1])
     with pytest.raises(ValueError, match="manifest's robots in its order"):
         corpus.public_robots(corpus.CORPUS, rows[1:])
+
+
+def test_a_corpus_part_is_its_robot_verified_with_the_parent_s_proofs_and_the_parts_join_in_the_manifest_order(
+        monkeypatch):
+    """What a worker of build() runs for one robot of the corpus (`Parts.build`), here in this process,
+    and the parent's join of the rows into the corpus's result."""
+    from crosscheck.verify import corpus
+    monkeypatch.setattr(proofs, "_symbolic", proofs._symbolic)        # what this process adopts is given back after
+    given = proofs._symbolic or proofs.ProofsResult("symbolic", (proofs.Verdict("a claim", "(4.1)", proofs.HOLDS, "0"),))
+    entries = corpus.load_manifest()
+    ur5e = {e.id: e for e in entries}["ur_ur5e"]
+    row = report._corpus_part(ur5e, given)
+    assert row.entry == ur5e and row.result is not None and not row.result.in_family, row     # UR: offset wrist
+    assert proofs.symbolic_proofs() is given
+    rows = [row if e.id == ur5e.id else corpus.CorpusRow(e, None, "not read") for e in entries]
+    joined = report._corpus_join(rows)
+    assert (joined.root, joined.rows, joined.n) == (corpus.CORPUS, tuple(rows), corpus.CORPUS_N)
+
+
+def test_a_report_is_written_by_the_report_function_of_its_render_module_imported_when_written(tmp_path, monkeypatch):
+    import types
+    write = report._renderer("probe")                               # crosscheck.render.probe: not there yet
+    module = types.ModuleType("crosscheck.render.probe")
+    module.report = lambda result, out_dir: Report("probe.md", f"{result} in {out_dir.name}\n", "ok")
+    monkeypatch.setitem(sys.modules, "crosscheck.render.probe", module)
+    assert write("the typed result", tmp_path / "out") == Report("probe.md", "the typed result in out\n", "ok")
+
+
+def test_the_main_table_is_that_of_the_result_given_else_of_a_fresh_build():
+    from crosscheck.render.paper_reproduction import claims_table
+    result = section4.build_section4()
+    two = dataclasses.replace(result, claims=result.claims[:2])
+    assert report.main_table(two) == claims_table(two.claims) and len(report.main_table(two).splitlines()) == 2 + 2
+    assert report.main_table() == claims_table(result.claims)
+
+
+@pytest.fixture
+def ascii_locale():
+    """The C locale (LANG=C) inside the test: a file read or written without an explicit encoding
+    would be ASCII (in Python's UTF-8 mode it would still be UTF-8)."""
+    import locale
+    before = locale.setlocale(locale.LC_CTYPE)
+    locale.setlocale(locale.LC_CTYPE, "C")
+    try:
+        yield
+    finally:
+        locale.setlocale(locale.LC_CTYPE, before)
+
+
+def test_the_index_and_the_verdicts_file_are_utf8_whatever_the_locale(tmp_path, ascii_locale):
+    from crosscheck import verdicts
+    result = report.REPORTS["accuracy"].build()
+    reps = [Report("accuracy.md", "text\n", "every row within 16u(1 + π/ε)", result=result)]
+    report.write_index(tmp_path, reps)
+    report.write_verdicts(tmp_path, reps)
+    assert (tmp_path / "README.md").read_text(encoding="utf-8") == (
+        report.GENERATED + "# Reports\n\n- [accuracy.md](accuracy.md): every row within 16u(1 + π/ε)\n")
+    layer = json.loads((tmp_path / report.VERDICTS_FILE).read_text(encoding="utf-8"))
+    assert layer == {"accuracy": verdicts.of("accuracy", result)}
+    assert any("ε" in claim for claim in layer["accuracy"])             # the claims name ε: not ASCII
+
+
+#: The README robot's file as the repository names it (the README shows this path).
+README_FILE = "tests/data/public_robots/ros-industrial__kuka_experimental/kuka_kr6_support/urdf/kr6r700sixx.xacro"
+
+
+def _readme_corpus(tip: str | None = None):
+    """The corpus's result as the README's example reads it: the README robot read and classified,
+    with one check (the others are not read); `tip` given to its entry."""
+    from crosscheck import defaults
+    from crosscheck.verify import checks, corpus
+    from crosscheck.verify.classify import classify_source
+    from crosscheck.verify.load import load
+    from crosscheck.verify.run import VerifyResult
+    rows = []
+    for e in corpus.load_manifest():
+        if e.id != report.README_ROBOT:
+            rows.append(corpus.CorpusRow(e, None, "not read"))
+            continue
+        source = load(e.file, package_paths=e.package_paths)
+        info, fit = classify_source(source, e.base, e.tip)
+        pose = checks.Check("pose", checks.Verdict.AGREES, corpus.CORPUS_N, "tip pose of the file = base·T6(θ'(q))·tool")
+        rows.append(corpus.CorpusRow(dataclasses.replace(e, tip=tip),
+                                     VerifyResult(source, info, fit, (pose,), corpus.CORPUS_N, defaults.DEFAULT_SEED)))
+    return corpus.public_robots(corpus.CORPUS, rows)
+
+
+def test_the_readme_example_is_the_verify_command_and_what_it_prints_with_the_path_the_repository_names():
+    corpus = _readme_corpus()
+    assert report.verify_example(corpus) == "\n".join([
+        f"$ crosscheck verify {README_FILE} --n {corpus.n}",
+        f"kuka_kr6r700sixx (xacro {README_FILE}): joints joint_a1, joint_a2, joint_a3, joint_a4, joint_a5, joint_a6",
+        "in the paper's family: l1 = 25, l2 = 315, l3 = 35, lambda1 = 400, lambda4 = 365, lambda6 = 80 mm",
+        "  pose       agrees      tip pose of the file = base·T6(θ'(q))·tool",
+        "report: verify-kuka_kr6r700sixx/verify.md"]) + "\n"
+
+
+def test_the_readme_command_names_the_tip_where_the_manifest_gives_one():
+    corpus = _readme_corpus(tip="tool0")
+    assert report.verify_example(corpus).splitlines()[0] == f"$ crosscheck verify {README_FILE} --tip tool0 --n {corpus.n}"
+
+
+def test_refreshing_the_readme_rewrites_its_example_and_nothing_else_in_utf8_whatever_the_locale(tmp_path,
+                                                                                               ascii_locale):
+    committed = (Path(__file__).resolve().parent.parent / "README.md").read_text(encoding="utf-8")
+    before, rest = committed.split(report.README_BEGIN, 1)
+    after = rest.split(report.README_END, 1)[1]
+    assert any(ord(ch) > 127 for ch in before + after)              # ⁶J₆, θ'₃: not ASCII
+    readme = tmp_path / "README.md"                                  # a copy: the repository's README is never written
+    readme.write_text(committed, encoding="utf-8")
+    corpus = _readme_corpus()
+    assert report.refresh_readme(readme, corpus) is True            # the committed example has five checks, this one
+    refreshed = before + report.README_BEGIN + report.verify_example(corpus) + report.README_END + after
+    assert readme.read_text(encoding="utf-8") == refreshed
+    assert report.refresh_readme(readme, corpus) is False
+    assert readme.read_text(encoding="utf-8") == refreshed
 
 
 @pytest.mark.parametrize("factor, far", [(3.0, 1), (0.5, 0)])
