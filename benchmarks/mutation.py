@@ -1064,7 +1064,8 @@ STOP_GRACE_S = 180
 def run_mutmut(work: Path, max_children: int, minutes: float | None, names: list[str], compiled_ik: bool
                ) -> tuple[float, bool]:
     """(seconds, stopped): mutmut run on `names` (globs or mutant names) in `work`, interrupted (as by
-    Ctrl-C, which makes it save every finished mutant's result) once `minutes` have passed."""
+    Ctrl-C, which makes it save every finished mutant's result) once `minutes` have passed or when this
+    script is interrupted (SIGINT), after which the script goes on to write the record."""
     cmd = ["nice", *_mutmut(), "run", "--max-children", str(max_children), *names]
     start = time.monotonic()
     stopped = False
@@ -1073,7 +1074,7 @@ def run_mutmut(work: Path, max_children: int, minutes: float | None, names: list
                                 start_new_session=True)
         try:
             rc = proc.wait(timeout=None if minutes is None else 60 * minutes)
-        except subprocess.TimeoutExpired:
+        except (subprocess.TimeoutExpired, KeyboardInterrupt):    # --minutes, or Ctrl-C: mutmut saves and stops
             stopped = True
             proc.send_signal(signal.SIGINT)
             try:
@@ -1297,6 +1298,7 @@ def fold_stage(work: Path, d: Path, globs: tuple[str, ...], name: str, records: 
     seconds, stopped, commit = stage_record(work, d)
     same = same_mutants_as(d)
     mutants = merged(read_results(d, globs, stage=name), records.get(name), commit, same)
+    stopped = stopped or any(m.status in STATUS_NOT_RUN for m in mutants)    # stopped, whoever stopped it
     records[name] = StageRecord(commit, seconds, stopped, mutmut_config["only_mutate"],
                                 mutmut_config["pytest_add_cli_args_test_selection"],
                                 {m.name: m.status for m in mutants}, {m.name: m.diff for m in mutants if m.diff},
