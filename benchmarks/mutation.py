@@ -55,6 +55,7 @@ from __future__ import annotations
 import argparse
 import ast
 import collections
+import contextlib
 import fnmatch
 import json
 import os
@@ -1061,30 +1062,62 @@ def stage_tests(config: dict, stage: Stage) -> list[str]:
 STOP_GRACE_S = 180
 
 
+#: How often the run looks for the orphans of its mutants [s] (`reap_orphans`).
+REAP_EVERY_S = 15
+
+
+def reap_orphans(group: int) -> int:
+    """Kill the processes of process group `group` whose parent has gone (parent pid 1): the worker
+    processes of a report build that a mutant started (crosscheck.report.build's pool) outlive the
+    mutant's process when mutmut kills it at its time limit, and would go on taking the cores.
+    Returns how many were killed."""
+    killed = 0
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[1]) == 1 and int(fields[2]) == group:     # state ppid pgrp ...
+            with contextlib.suppress(OSError):
+                os.kill(int(stat.parent.name), signal.SIGKILL)
+                killed += 1
+    return killed
+
+
 def run_mutmut(work: Path, max_children: int, minutes: float | None, names: list[str], compiled_ik: bool
                ) -> tuple[float, bool]:
-    """(seconds, stopped): mutmut run on `names` (globs or mutant names) in `work`, interrupted (as by
-    Ctrl-C, which makes it save every finished mutant's result) once `minutes` have passed or when this
-    script is interrupted (SIGINT), after which the script goes on to write the record."""
+    """(seconds, stopped): mutmut run on `names` (globs or mutant names) in `work`, stopped once `minutes`
+    have passed or when this script is interrupted (SIGINT), after which the script goes on to write the
+    record.  mutmut saves each mutant's result as it comes; on SIGINT mutmut 3.8.1 goes on while its
+    workers run, so after STOP_GRACE_S it is killed with them, and only the mutants in flight are lost
+    (not run).  The orphans of its mutants are reaped as it runs (`reap_orphans`)."""
     cmd = ["nice", *_mutmut(), "run", "--max-children", str(max_children), *names]
     start = time.monotonic()
+    deadline = None if minutes is None else start + 60 * minutes
     stopped = False
     with open(work / "mutmut-run.log", "w", encoding="utf-8") as log:
         proc = subprocess.Popen(cmd, cwd=work, env=_env(compiled_ik), stdout=log, stderr=subprocess.STDOUT,
                                 start_new_session=True)
         try:
-            rc = proc.wait(timeout=None if minutes is None else 60 * minutes)
-        except (subprocess.TimeoutExpired, KeyboardInterrupt):    # --minutes, or Ctrl-C: mutmut saves and stops
-            stopped = True
-            proc.send_signal(signal.SIGINT)
             try:
-                rc = proc.wait(timeout=STOP_GRACE_S)
-            except subprocess.TimeoutExpired:
-                os.killpg(proc.pid, signal.SIGKILL)
-                rc = proc.wait()
+                while (rc := proc.poll()) is None:
+                    if deadline is not None and time.monotonic() >= deadline:
+                        raise subprocess.TimeoutExpired(cmd, 60 * minutes)
+                    time.sleep(REAP_EVERY_S if deadline is None else
+                               max(0.0, min(REAP_EVERY_S, deadline - time.monotonic())))
+                    reap_orphans(proc.pid)
+            except (subprocess.TimeoutExpired, KeyboardInterrupt):    # --minutes, or Ctrl-C
+                stopped = True
+                proc.send_signal(signal.SIGINT)
+                try:
+                    rc = proc.wait(timeout=STOP_GRACE_S)
+                except subprocess.TimeoutExpired:
+                    os.killpg(proc.pid, signal.SIGKILL)
+                    rc = proc.wait()
         finally:
             if proc.poll() is None:            # interrupted from outside: take mutmut and its workers along
                 os.killpg(proc.pid, signal.SIGKILL)
+            reap_orphans(proc.pid)
     if rc != 0 and not stopped:
         tail = (work / "mutmut-run.log").read_text(encoding="utf-8", errors="replace").replace("\r", "\n")[-3000:]
         raise SystemExit(f"mutmut run failed (exit {rc}); the end of {work / 'mutmut-run.log'}:\n{tail}")
