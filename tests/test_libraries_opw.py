@@ -132,6 +132,8 @@ def test_crosscheck_opw_rejects_bad_input():
         opw.forward_kinematics(robot, ["a"] * 6)
     with pytest.raises(ValueError, match="theta must be finite"):
         opw.forward_kinematics(robot, [0, 0, np.nan, 0, 0, 0])
+    with pytest.raises(ValueError, match=r"^theta must have shape \(\.\.\., 6\) \[rad\], got \(5,\)$"):
+        opw.raw_from_theta(np.zeros(5))
     with pytest.raises(ValueError, match=r"T6 must have shape \(\.\.\., 4, 4\)"):
         opw.inverse_kinematics(robot, np.eye(3))
     with pytest.raises(TypeError, match="T6 must be a real array"):

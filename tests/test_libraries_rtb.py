@@ -6,12 +6,15 @@ import sys
 
 import numpy as np
 import pytest
+import roboticstoolbox
 
 import ref_impl as ri
 from crosscheck.compare import engine as compare, samples
 from crosscheck.ik import truth as ik_truth
 from crosscheck import libraries as lib
 from crosscheck.libraries import Capability, rtb
+from crosscheck.ik import peers as P
+from crosscheck.units import metres
 from ref_impl import robots as rb
 from ref_impl.tolerances import EPS, FK_ROT_ATOL, det_rounding_bound, jacobian_det_atol
 
@@ -184,3 +187,56 @@ def test_crosscheck_rtb_rejects_bad_input():
         rtb.dh_robot(dataclasses.asdict(ri.IRB1400))
     with pytest.raises(ValueError, match="path must be one of"):
         rtb.Model("urdf", m.robot)
+
+
+#: A regular configuration of IRB-1400 (every factor of (4.1) far from 0) and a step to a nearby pose.
+Q_REGULAR = np.array([0.3, -0.4, 0.5, 0.7, -0.9, 0.4])
+STEP = np.array([0.01, -0.02, 0.015, -0.01, 0.02, 0.01])
+
+
+def _tol_E(tol_mm, tol_rad) -> float:
+    """½|e|² < ½·min(tol_mm [→ m], tol_rad)² ⇔ |e| < min(...): both errors within their tolerance."""
+    return 0.5 * min(float(metres(tol_mm)), tol_rad) ** 2
+
+
+@pytest.mark.parametrize("tol_mm, tol_rad", [(P.TOL_MM, 1.0), (1.0, 1e-6)], ids=["mm_decides", "rad_decides"])
+def test_crosscheck_rtb_path_ik_hands_its_documented_settings_to_ikine_LM(monkeypatch, tol_mm, tol_rad):
+    calls = []
+    own = roboticstoolbox.ETS.ikine_LM
+
+    def spy(self, Tep, **kwargs):
+        calls.append(kwargs)
+        return own(self, Tep, **kwargs)
+
+    monkeypatch.setattr(roboticstoolbox.ETS, "ikine_LM", spy)
+    T = ri.forward_kinematics(ri.IRB1400, Q_REGULAR + STEP)
+    for peer in rtb.path_ik(ri.IRB1400, tol_mm, tol_rad):
+        assert peer.solve(Q_REGULAR[None], T[None]).success.tolist() == [True], peer.method
+    assert [(c["method"], c["k"]) for c in calls] == list(rtb.LM_GAINS.items())
+    for c in calls:
+        assert np.array_equal(c["q0"], Q_REGULAR)                      # warm-started from the previous solution
+        assert (c["ilimit"], c["slimit"], c["seed"]) == (rtb.LM_ILIMIT, rtb.LM_SLIMIT, rtb.LM_SEED)
+        assert c["tol"] == _tol_E(tol_mm, tol_rad)
+
+
+def test_crosscheck_rtb_path_ik_gives_up_on_an_unreachable_pose_the_same_way_every_time():
+    """Every search runs its ilimit iterations, the restarts are seeded: the same answer twice."""
+    robot = ri.IRB1400
+    far = ri.forward_kinematics(robot, Q_REGULAR)
+    far[:3, 3] = [2 * robot.reach_mm, 0.0, 0.0]                      # beyond the reach
+    for peer in rtb.path_ik(robot, P.TOL_MM, P.TOL_RAD):
+        first, again = (peer.solve(Q_REGULAR[None], far[None]) for _ in range(2))
+        assert first.success.dtype == bool and first.success.tolist() == [False], peer.method
+        assert first.iterations.dtype == np.int64 and first.iterations.tolist() == [rtb.LM_SLIMIT * rtb.LM_ILIMIT]
+        np.testing.assert_array_equal(first.theta, again.theta, err_msg=peer.method)
+
+
+def test_crosscheck_rtb_path_ik_prints_each_methods_settings():
+    peers = rtb.path_ik(ri.IRB1400, P.TOL_MM, P.TOL_RAD)
+    assert [p.method for p in peers] == [f"ikine_LM {method}" for method in rtb.LM_GAINS]
+    for peer, (method, k) in zip(peers, rtb.LM_GAINS.items()):
+        assert peer.library == "rtb" and peer.iterative
+        for piece in (f"method {method!r}", f"k = {k:g}", f"ilimit {rtb.LM_ILIMIT}", f"slimit {rtb.LM_SLIMIT}",
+                      f"seed {rtb.LM_SEED}", "joint limits enforced",
+                      f"E = ½|e|² < {_tol_E(P.TOL_MM, P.TOL_RAD):.2g}"):
+            assert piece in peer.settings, (peer.method, piece)
