@@ -18,6 +18,7 @@ from functools import cached_property
 import numpy as np
 
 import ref_impl as ri
+from ref_impl._validate import as_real_array
 from ref_impl.robots import rpy_matrix
 
 from . import safexml
@@ -88,8 +89,9 @@ class SerialChain:
 
     def link_matrices(self, q) -> np.ndarray:
         """Aᵢ = Rot(uᵢ, qᵢ) Pᵢ₊₁ (P after the last joint = tip), in the frame that joint i turns:
-        T_tip = P₁ A₁ ⋯ Aₙ.  q (..., n) [rad] → (..., n, 4, 4) [mm]."""
-        q = np.asarray(q, dtype=np.float64)
+        T_tip = P₁ A₁ ⋯ Aₙ.  q (..., n) [rad] → (..., n, 4, 4) [mm]; q is read by ref_impl's gate (real,
+        finite: a str, bool or complex q is a TypeError, as for `ref_impl.forward_kinematics`)."""
+        q = as_real_array(q, "q", "rad")
         n = len(self.joint_names)
         if q.shape[-1:] != (n,):
             raise ValueError(f"q must have shape (..., {n}) [rad], got {q.shape}")

@@ -1,7 +1,9 @@
 """crosscheck.urdf: the generated URDFs read back, and every kind of bad URDF named (UrdfError)."""
 from __future__ import annotations
 
+import dataclasses
 import math
+import re
 import subprocess
 import sys
 import time
@@ -14,7 +16,7 @@ from crosscheck import urdf as ur
 from crosscheck.limits import MAX_LINKS
 from crosscheck.urdf import urdf_from_robot
 from ref_impl import robots as rb
-from ref_impl.tolerances import FK_ROT_ATOL, fk_atol_mm
+from ref_impl.tolerances import CHAIN_REL, FK_ROT_ATOL, fd_atol, fk_atol_mm
 
 
 def _two_joint_urdf(**edits) -> str:
@@ -174,3 +176,89 @@ def test_the_reader_stands_below_verify_and_the_libraries():
             "print('ABOVE', sorted(m for m in sys.modules if m.startswith(('crosscheck.verify', 'crosscheck.libraries'))))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert "ABOVE []" in out, out
+
+
+def test_a_chain_is_read_from_the_root_given_and_a_chain_without_a_moving_joint_is_named():
+    chain = ur.parse_serial_chain(_two_joint_urdf(), "c", root="b")
+    assert chain.joint_names == ("j2",) and chain.lower.tolist() == [-2.0]
+    assert chain.placements[0][:3, 3].tolist() == [300.0, 0.0, 0.0]              # j2's origin in b [mm]
+    assert ur.parse_serial_chain(_two_joint_urdf(), "c").joint_names == ("j1", "j2")   # default: the root link
+    fixed = _two_joint_urdf(a=('name="j1" type="revolute"', 'name="j1" type="fixed"'),
+                            b=('name="j2" type="revolute"', 'name="j2" type="fixed"'))
+    with pytest.raises(ValueError) as exc:
+        ur.parse_serial_chain(fixed, "c")
+    assert str(exc.value) == "no moving joint between the root and 'c'"
+
+
+def test_a_links_children_are_the_joints_below_it_in_document_order_and_a_leaf_has_none():
+    m = ur.read_urdf(_two_joint_urdf(e=('<link name="c"/>', '<link name="c"/><link name="d"/>'),
+                                     f=("</robot>", '<joint name="j3" type="fixed"><parent link="a"/>'
+                                                    '<child link="d"/></joint></robot>')))
+    assert [j.name for j in m.children("a")] == ["j1", "j3"] and [j.name for j in m.children("b")] == ["j2"]
+    assert m.children("c") == [] and m.children("d") == []
+    m.children("a").clear()                                            # a copy: the model is unchanged
+    assert len(m.children("a")) == 2
+
+
+def _with_rotated_origin(chain: rb.VendorChain) -> rb.VendorChain:
+    """The chain with its second joint's origin turned by rpy (0.1, −0.2, 0.3) rad (no catalogue chain
+    turns a joint origin)."""
+    joints = list(chain.joints)
+    joints[1] = dataclasses.replace(joints[1], rpy=(0.1, -0.2, 0.3))
+    return dataclasses.replace(chain, name=chain.name + "_rotated", joints=tuple(joints))
+
+
+VENDOR_CHAINS = {c.name: c for c in rb.VENDOR_CHAINS} | {"kuka_kr16_2_rotated": _with_rotated_origin(
+    rb.vendor_chain("kuka_kr16_2"))}
+
+
+@pytest.mark.parametrize("name", list(VENDOR_CHAINS))
+def test_the_urdf_of_a_vendor_chain_is_one_element_a_line_and_reads_back_as_the_chain(name, rng):
+    chain = VENDOR_CHAINS[name]
+    text = ur.urdf_from_vendor_chain(chain)
+    lines = text.splitlines()
+    assert text.endswith("</robot>\n") and len(lines) == 2 + 2 * len(chain.joints) + 3
+    assert lines[:2] == [f'<robot name="{chain.name}">', '<link name="base_link"/>']
+    assert lines[-3] == '<link name="tool0"/>' and lines[-2].startswith('<joint name="tool0_joint" type="fixed">')
+    assert all(re.fullmatch(r'<link name="link_\d"/>|<joint .*</joint>', x) for x in lines[2:-3])
+    read = ur.parse_serial_chain(text, "tool0")
+    q = rng.uniform(read.lower, read.upper, size=(100, len(chain.joints)))
+    assert read.lower.tolist() == [j.lower for j in chain.joints] and read.upper.tolist() == [j.upper for j in chain.joints]
+    err = np.abs(read.forward_kinematics(q) - rb.vendor_forward_kinematics(chain, q))
+    # each side a chain of products within fk_atol_mm / FK_ROT_ATOL for its reach (Σ‖xyz‖, SerialChain.reach_mm)
+    assert err[:, :3, 3].max() <= 2 * CHAIN_REL * read.reach_mm and err[:, :3, :3].max() <= 2 * FK_ROT_ATOL
+
+
+def test_the_body_jacobian_of_a_urdf_chain_is_the_derivative_of_its_pose_about_each_joints_own_axis(rng):
+    """The KR 16-2's URDF turns about −z, y, y, −x, y, −x: the general method with these axes, against
+    central differences of the chain's FK."""
+    from helpers import body_jacobian_fd
+    robot = ri.robots.catalogue()["kuka_kr16_2"]
+    chain = ur.parse_serial_chain(ur.urdf_from_vendor_chain(rb.vendor_chain("kuka_kr16_2")), "tool0")
+    assert chain.reach_mm <= robot.reach_mm                     # fd_atol of the robot bounds the chain's
+    q = rng.uniform(chain.lower, chain.upper, size=(50, 6))
+    err = np.abs(chain.jacobian(q) - body_jacobian_fd(chain.forward_kinematics, q))
+    assert (err <= fd_atol(robot)).all(), err.max(axis=0)
+
+
+def test_a_chain_takes_one_q_or_any_batch_and_names_a_q_of_the_wrong_length(rng):
+    chain = ur.parse_serial_chain(_two_joint_urdf(), "c")
+    q = rng.uniform(-1.0, 1.0, size=(2, 3, 2))
+    T = chain.forward_kinematics(q)
+    assert T.shape == (2, 3, 4, 4) and chain.jacobian(q).shape == (2, 3, 6, 2)
+    assert np.allclose(chain.forward_kinematics(q[1, 2]), T[1, 2], rtol=0, atol=CHAIN_REL * chain.reach_mm)
+    assert np.allclose(chain.jacobian(q[1, 2]), chain.jacobian(q)[1, 2], rtol=0, atol=CHAIN_REL * chain.reach_mm)
+    with pytest.raises(ValueError) as exc:
+        chain.link_matrices(np.zeros(3))
+    assert str(exc.value) == "q must have shape (..., 2) [rad], got (3,)"
+
+
+@pytest.mark.parametrize("q, error", [(["0.5", "0"], TypeError), ([True, False], TypeError),
+                                      ([0.5 + 1j, 0.0], TypeError), ([math.nan, 0.0], ValueError)])
+def test_a_chain_reads_q_through_the_reference_s_gate(q, error):
+    """As ref_impl.forward_kinematics: no string, bool or complex is read as an angle, no NaN passes."""
+    chain = ur.parse_serial_chain(_two_joint_urdf(), "c")
+    with pytest.raises(error, match=r"^q must be"):
+        chain.forward_kinematics(q)
+    with pytest.raises(error, match=r"^q must be"):
+        ri.forward_kinematics(ri.IRB1400, q * 3)
