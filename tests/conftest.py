@@ -48,6 +48,20 @@ def rng() -> np.random.Generator:
     return np.random.default_rng(SEED)
 
 
+@pytest.fixture
+def ascii_locale():
+    """The C locale (LANG=C) inside the test: a file read or written without an explicit encoding is
+    then ASCII, so that a test of a file holding θ', λ or ε sees a missing encoding="utf-8" (in Python's
+    UTF-8 mode every file is UTF-8 whatever the locale, and the test passes without seeing it)."""
+    import locale
+    before = locale.setlocale(locale.LC_CTYPE)
+    locale.setlocale(locale.LC_CTYPE, "C")
+    try:
+        yield
+    finally:
+        locale.setlocale(locale.LC_CTYPE, before)
+
+
 @pytest.fixture(params=list(ROBOTS), ids=list(ROBOTS))
 def robot(request):
     return ROBOTS[request.param]

@@ -236,19 +236,6 @@ def test_the_main_table_is_that_of_the_result_given_else_of_a_fresh_build():
     assert report.main_table() == claims_table(result.claims)
 
 
-@pytest.fixture
-def ascii_locale():
-    """The C locale (LANG=C) inside the test: a file read or written without an explicit encoding
-    would be ASCII (in Python's UTF-8 mode it would still be UTF-8)."""
-    import locale
-    before = locale.setlocale(locale.LC_CTYPE)
-    locale.setlocale(locale.LC_CTYPE, "C")
-    try:
-        yield
-    finally:
-        locale.setlocale(locale.LC_CTYPE, before)
-
-
 def test_the_index_and_the_verdicts_file_are_utf8_whatever_the_locale(tmp_path, ascii_locale):
     from crosscheck import verdicts
     result = report.REPORTS["accuracy"].build()
@@ -460,3 +447,32 @@ def test_the_ik_report_prints_a_diverged_increment_by_its_verdict_not_its_roundi
         assert report_message(msg) == "via-point 40: diverged: increment > max_step = 1.57 rad"
     other = "via-point 0: max_iterations: no convergence in 50 iterations (|Δp| = 0.5 mm, |Δφ| = 1e-05 rad)"
     assert report_message(other) == other and report_message("all 40 via-points solved") == "all 40 via-points solved"
+
+
+def test_a_full_run_builds_what_is_missing_here_and_prints_a_line_per_report_with_its_failures(
+        tmp_path, monkeypatch, capsys):
+    """write_reports() with the defaults: every report of REPORTS, in its order, into a new nested
+    out_dir; the ones not given built in this process (jobs=1: `build`'s worker pool is not used); a
+    progress line per report whose verdict carries "(k FAILED)" only where the report has failures;
+    the index and verdicts.json beside them."""
+    from crosscheck import progress
+    bound = float(accuracy.conditioning_bound(1e-6)) / accuracy.U
+    real = report.REPORTS["accuracy"].build()
+    outside = accuracy.AccuracyRow("wrist", 1e-6, {w: 3 * bound for w in real.rows[0].ways}, 1.0)
+    failing = dataclasses.replace(real, rows=real.rows + (outside,))
+    monkeypatch.setattr(report, "REPORTS", {n: report.REPORTS[n] for n in ("accuracy", "singularities")})
+
+    def no_pool(names, jobs=None):
+        raise AssertionError(f"build({names}, jobs={jobs}) called")
+
+    monkeypatch.setattr(report, "build", no_pool)
+    monkeypatch.setenv(progress.ENV_MODE, progress.Mode.LINES.value)
+    out = tmp_path / "new" / "reports"
+    reps = report.write_reports(out, built={"accuracy": failing})
+    assert [r.name for r in reps] == ["accuracy.md", "singularities.md"] and reps[0].result is failing
+    assert len(reps[0].failures) == 1 and reps[1].failures == ()
+    assert sorted(p.name for p in out.glob("*.md")) == ["README.md", "accuracy.md", "singularities.md"]
+    assert (out / report.VERDICTS_FILE).exists()
+    lines = [line.split(progress.SEP) for line in capsys.readouterr().err.splitlines() if line.startswith("[")]
+    assert [(what, verdict) for what, _, verdict in lines] == [
+        ("[1/2] accuracy", f"{reps[0].verdict} (1 FAILED)"), ("[2/2] singularities", reps[1].verdict)]

@@ -382,6 +382,39 @@ def test_opw_file_in_the_family_and_its_stated_joint_map(tmp_path):
     assert pose.figures["dh_direct_map_max_diff_mm"] <= fk_atol_mm(fit.robot)
 
 
+#: The two ways an OPW file's pose is computed besides the model, as the report names them.
+OPW_WITNESSES = ["OPW closed form (ref_impl.robots.opw_forward_kinematics)",
+                 "direct map l1 = a1, l2 = c2, l3 = −a2, λ1 = c1, λ4 = c3, λ6 = c4 (robot_from_opw)"]
+
+
+def test_an_opw_file_is_witnessed_by_its_closed_form_and_its_direct_map_within_twice_the_chain_bound(monkeypatch):
+    """Each witness and the model compute the pose by their own chain of products, each within
+    fk_atol_mm / FK_ROT_ATOL of the exact pose: they agree within twice that, and a witness off by
+    twice the bound fails."""
+    source = vf.load(KR6_OPW, kind="opw")
+    info, fit = vf.classify_source(source)
+    robot = fit.robot
+    check = vf.checks.pose_check(source, info, fit, 20, np.random.default_rng(SEED), None)
+    assert check.ok and [r["witness"] for r in check.figures["witnesses"]] == OPW_WITNESSES
+    assert all((r["position_bound_mm"], r["rotation_bound"]) == (2 * fk_atol_mm(robot), 2 * FK_ROT_ATOL)
+               for r in check.figures["witnesses"])
+    real = rb.opw_forward_kinematics
+    for entry, step in (((0, 3), 4 * fk_atol_mm(robot)), ((0, 0), 4 * FK_ROT_ATOL)):     # p_x, then R_xx
+        def off(params, q, entry=entry, step=step):
+            T = real(params, q)
+            T[..., entry[0], entry[1]] += step
+            return T
+
+        monkeypatch.setattr(vf.checks.rb, "opw_forward_kinematics", off)
+        failed = vf.checks.pose_check(source, info, fit, 20, np.random.default_rng(SEED), None)
+        assert [f.where for f in failed.failures] == [f"pose: {OPW_WITNESSES[0]}"]
+    direct = rb.robot_from_opw(source.opw)
+    moved = dataclasses.replace(direct, l2=direct.l2 + vf.POSE_TARGET_MM)
+    figures = {}
+    vf.checks._opw_witnesses(source, moved, figures)
+    assert figures == {"dh_direct_map_max_diff_mm": abs(moved.l2 - direct.l2)}
+
+
 def test_opw_file_with_b_is_outside_with_a_lateral_offset(tmp_path):
     p = write(tmp_path, "opw_parameters_x.yaml", KR6_OPW.replace("b:   0.000", "b:   0.040"))
     code, out, _ = run_cli([str(p)])
@@ -428,6 +461,8 @@ def test_an_opw_file_without_offsets_or_signs_reads_zeros_and_ones_and_keeps_its
     params = vf.read_opw_yaml(bare, name="kr6", label="kr6.yaml")
     assert (params.offsets, params.sign_corrections) == ((0.0,) * 6, (1.0,) * 6)
     assert (params.name, params.source) == ("kr6", "kr6.yaml")
+    unnamed = vf.read_opw_yaml(bare)
+    assert (unnamed.name, unnamed.source) == ("opw", "text")
     assert (params.a1, params.a2, params.b, params.c1, params.c2, params.c3, params.c4) == (
         0.025, -0.035, 0.0, 0.4, 0.315, 0.365, 0.08)
 
@@ -458,6 +493,21 @@ def test_an_opw_length_is_read_up_to_the_reach_bound_and_refused_beyond_it():
 def test_an_opw_length_that_is_no_finite_number_is_named_with_its_value(value, message):
     with pytest.raises(vf.VerifyInputError) as exc:
         vf.read_opw_yaml(KR6_OPW.replace("c3:  0.365", f"c3:  {value}"))
+    assert str(exc.value) == message
+
+
+@pytest.mark.parametrize("old, new, message", [
+    ("opw_kinematics_geometric_parameters:\n", "opw_kinematics_geometric_parameters: [0.025, -0.035]\nlengths:\n",
+     "text: opw_kinematics_geometric_parameters must map a1, a2, b, c1 … c4 to lengths [m]"),
+    ("  c3:  0.365\n  c4:  0.080\n", "", "text: opw_kinematics_geometric_parameters lacks c3, c4"),
+    ("[-1, 1, 1, -1, 1, -1]", "[-1, 1, 1, -1, 1]",
+     "text: opw_kinematics_joint_sign_corrections must be a list of 6 numbers, got a list of 5 items"),
+    ("[0.0, -1.57079632679, 0, 0, 0, 0]", "0",
+     "text: opw_kinematics_joint_offsets must be a list of 6 numbers, got 0"),
+])
+def test_a_malformed_opw_parameter_set_is_refused_saying_what_it_holds(old, new, message):
+    with pytest.raises(vf.VerifyInputError) as exc:
+        vf.read_opw_yaml(_edit(KR6_OPW, old, new))
     assert str(exc.value) == message
 
 
@@ -845,6 +895,27 @@ def test_an_earlier_report_with_a_temporary_file_left_by_an_interrupted_write_is
     assert vf.prepare_report_dir(folder, "r") == folder
 
 
+def test_an_earlier_reports_json_is_read_up_to_its_size_bound(tmp_path):
+    folder = _earlier_report(tmp_path / "old")
+    text = json.dumps({k: None for k in vf.output.REPORT_KEYS})
+    (folder / "verify.json").write_text(text + " " * (vf.output.MAX_REPORT_JSON_BYTES - len(text)), encoding="utf-8")
+    assert (folder / "verify.json").stat().st_size == vf.output.MAX_REPORT_JSON_BYTES
+    assert vf.prepare_report_dir(folder, "r") == folder
+
+
+@pytest.mark.parametrize("temporary_first", [True, False])
+def test_a_temporary_entry_hides_nothing_else_a_folder_holds_whatever_order_it_is_listed_in(
+        tmp_path, monkeypatch, temporary_first):
+    folder = _earlier_report(tmp_path / "old")
+    _planted(folder, "temp_folder")
+    (folder / "notes.txt").write_text("mine", encoding="utf-8")
+    real = Path.iterdir
+    monkeypatch.setattr(Path, "iterdir", lambda self: iter(sorted(
+        real(self), key=lambda p: p.name.startswith(vf.output.TEMP_PREFIX) != temporary_first)))
+    with pytest.raises(vf.output.ReportDirError, match="it holds 'notes.txt', which is not part of a verify report"):
+        vf.prepare_report_dir(folder, "r")
+
+
 def test_a_new_report_folder_is_made_with_its_parents_and_the_default_one_is_named_as_such(tmp_path, monkeypatch):
     assert vf.prepare_report_dir(tmp_path / "new" / "deeper", "r") == tmp_path / "new" / "deeper"
     assert (tmp_path / "new" / "deeper").is_dir()
@@ -876,16 +947,39 @@ def test_a_report_file_is_written_beside_its_place_and_renamed_there_and_a_faile
     assert sorted(p.name for p in tmp_path.iterdir()) == ["verify.md"]
 
 
-def test_a_report_file_gets_the_mode_the_umask_gives_a_new_file(tmp_path):
+@pytest.mark.parametrize("umask, mode", [(0o027, 0o640), (0o022, 0o644), (0o002, 0o664), (0o077, 0o600)])
+def test_a_report_file_gets_the_mode_the_umask_gives_a_new_file(tmp_path, umask, mode):
     import os
-    previous = os.umask(0o027)
+    previous = os.umask(umask)
     try:
-        assert vf.output._file_mode() == 0o640
+        assert vf.output._file_mode() == mode
         vf.output._write(tmp_path, "verify.md", "x")
-        assert (tmp_path / "verify.md").stat().st_mode & 0o777 == 0o640
-        assert os.umask(0o027) == 0o027                                  # the umask itself is left as it was
+        assert (tmp_path / "verify.md").stat().st_mode & 0o777 == mode
+        assert os.umask(umask) == umask                                  # the umask itself is left as it was
     finally:
         os.umask(previous)
+
+
+def test_a_failed_write_whose_temporary_is_already_gone_raises_the_writes_own_error(tmp_path, monkeypatch):
+    import os
+
+    def removed_then_refused(src, dst):
+        os.unlink(src)
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(os, "replace", removed_then_refused)
+    with pytest.raises(OSError, match="No space left"):
+        vf.output._write(tmp_path, "verify.md", "x")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_report_is_written_and_recognised_as_utf8_whatever_the_locale(tmp_path, ascii_locale):
+    vf.output._write(tmp_path, "verify.md", "θ' = 0, λ4\n")
+    assert (tmp_path / "verify.md").read_bytes() == "θ' = 0, λ4\n".encode("utf-8")
+    folder = _earlier_report(tmp_path / "old")
+    (folder / "verify.json").write_text(json.dumps({k: "θ'" for k in vf.output.REPORT_KEYS}, ensure_ascii=False),
+                                        encoding="utf-8")
+    assert vf.prepare_report_dir(folder, "r") == folder
 
 
 def test_a_report_file_is_renamed_over_a_planted_link_never_written_through_it(tmp_path):
@@ -900,10 +994,97 @@ def test_a_report_file_is_renamed_over_a_planted_link_never_written_through_it(t
     assert [p.name for p in (tmp_path / "out").iterdir()] == ["verify.md"]            # no temporary file left
 
 
+def _kr6_result(tmp_path: Path, kr6_urdf: str) -> vf.VerifyResult:
+    """A VerifyResult of the KR 6 R700 sixx with one check that agrees (nothing run)."""
+    src = vf.load(write(tmp_path, "kr6.urdf", kr6_urdf))
+    info, fit = vf.classify_source(src)
+    return vf.VerifyResult(src, info, fit, (vf.Check("pose", vf.Verdict.AGREES, 1, "agrees"),), 1, SEED)
+
+
+PNG = b"\x89PNG\r\n\x1a\n"
+
+
+def _drawn_by(monkeypatch, draw):
+    """verify.md's figures drawn by `draw(result, folder)` instead of matplotlib; the folders it was given."""
+    from crosscheck.render import verify as rv
+    folders = []
+
+    def drawer(result, folder):
+        folders.append(folder)
+        return draw(result, folder)
+
+    monkeypatch.setattr(rv, "draw_figures", drawer)
+    return folders
+
+
+def _one_figure(result, folder):
+    (folder / "sign_map.png").write_bytes(PNG)
+    return {"sign map": "sign_map.png"}
+
+
+def test_a_report_goes_to_the_default_folder_of_the_robots_name(tmp_path, kr6_urdf, monkeypatch):
+    result = _kr6_result(tmp_path, kr6_urdf)
+    _drawn_by(monkeypatch, _one_figure)
+    monkeypatch.chdir(tmp_path)
+    assert vf.default_out_dir(result) == Path("verify-kuka_kr6r700sixx")
+    assert vf.write_report(result) == Path("verify-kuka_kr6r700sixx") / "verify.md"
+    assert sorted(p.name for p in Path("verify-kuka_kr6r700sixx").iterdir()) == ["figures", "verify.json", "verify.md"]
+    assert json.loads(Path("verify-kuka_kr6r700sixx", "verify.json").read_text(encoding="utf-8"))["name"] == \
+        "kuka_kr6r700sixx"
+
+
+def test_the_figures_are_drawn_in_a_temporary_folder_of_the_report_and_moved_there(tmp_path, kr6_urdf, monkeypatch):
+    """An interrupted run leaves the folder TEMP_PREFIX… in the report folder, which a later run may
+    write over; the figures reach figures/ by a rename on one file system."""
+    result = _kr6_result(tmp_path, kr6_urdf)
+    folders = _drawn_by(monkeypatch, _one_figure)
+    out = tmp_path / "out"
+    assert vf.write_report(result, out) == out / "verify.md"
+    (drawn,) = folders
+    assert drawn.parent == out and drawn.name.startswith(vf.output.TEMP_PREFIX) and not drawn.exists()
+    assert (out / "figures" / "sign_map.png").read_bytes() == PNG
+    assert "](figures/sign_map.png)" in (out / "verify.md").read_text(encoding="utf-8")
+
+
+@pytest.mark.parametrize("planted", ["a link to a folder", "a file"])
+def test_a_figures_entry_planted_while_drawing_is_refused_never_written_through(tmp_path, kr6_urdf, monkeypatch,
+                                                                                 planted):
+    result = _kr6_result(tmp_path, kr6_urdf)
+    out, elsewhere = tmp_path / "out", tmp_path / "elsewhere"
+    elsewhere.mkdir()
+
+    def plant(result, folder):
+        if planted == "a file":
+            (out / "figures").write_text("mine", encoding="utf-8")
+        else:
+            (out / "figures").symlink_to(elsewhere, target_is_directory=True)
+        return _one_figure(result, folder)
+
+    _drawn_by(monkeypatch, plant)
+    with pytest.raises(vf.output.ReportDirError) as exc:
+        vf.write_report(result, out)
+    assert str(exc.value) == f"{out / 'figures'}: not a folder of figures"
+    assert list(elsewhere.iterdir()) == [] and [p.name for p in out.iterdir()] == ["figures"]
+
+
+def test_a_temporary_folder_of_figures_removed_meanwhile_does_not_fail_the_report(tmp_path, kr6_urdf, monkeypatch):
+    import shutil
+    result = _kr6_result(tmp_path, kr6_urdf)
+
+    def removed(result, folder):
+        shutil.rmtree(folder)
+        return {}
+
+    _drawn_by(monkeypatch, removed)
+    assert vf.write_report(result, tmp_path / "out") == tmp_path / "out" / "verify.md"
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["verify.json", "verify.md"]
+
+
 @pytest.mark.parametrize("name, expected", [("kr6r700sixx", "kr6r700sixx"), ("../../etc/passwd", "etc_passwd"),
                                             ("..", "robot"), ("", "robot"), ("a b/c.d", "a_b_c_d"),
                                             ("x" * 300, "x" * 64), ("x" * 63 + "_y", "x" * 63),
-                                            ("_a-", "a")])
+                                            ("_a-", "a"), ("ABB IRB 2400", "ABB_IRB_2400"), ("X-arm-X", "X-arm-X"),
+                                            ("../" + "x" * 100, "x" * 64)])
 def test_the_default_folder_is_a_short_slug_of_the_robot_name(name, expected):
     assert vf.output.slug(name) == expected
     assert vf.default_out_dir(name) == Path(f"verify-{expected}")
@@ -1061,6 +1242,10 @@ def test_a_check_not_judged_neither_agrees_nor_fails():
     from crosscheck.verify.checks import Verdict, judge, not_judged
     skipped = not_judged("ik", "no LIN fits the limits")
     assert (skipped.verdict, skipped.ok, skipped.judged, skipped.failures) == (Verdict.NOT_JUDGED, False, False, ())
+    evidence = ("the scenarios that were designed",)
+    with_evidence = not_judged("ik", "no LIN fits\n  the limits", {"zeros": 2}, data=evidence)
+    assert (with_evidence.reason, with_evidence.figures, with_evidence.data) == ("no LIN fits the limits",
+                                                                                 {"zeros": 2}, evidence)
     agreed = judge("pose", 3, "agrees", {}, ())
     assert (agreed.ok, agreed.judged) == (True, True)
     failed = judge("pose", 3, "FAILED", {}, (Failure("pose", "x"),))
@@ -1485,15 +1670,17 @@ def test_the_crosscheck_check_fails_with_each_record_that_disagrees(monkeypatch)
 
 # -- the proofs check: the proofs for all lengths at the robot's lengths --------------------------------
 
-def _proofs(monkeypatch, failures=()):
-    """The proofs check on a small symbolic result: two entries of (3.15) that hold, another claim that
-    holds, and a misprint whose residual is a multiple of l3 (it vanishes where l3 = 0)."""
+def _proofs(monkeypatch, failures=(), verdicts=None):
+    """The proofs check on a small symbolic result (`verdicts`, by default: two entries of (3.15) that
+    hold, another claim that holds, and a misprint whose residual is a multiple of l3: it vanishes
+    where l3 = 0)."""
     import types
     from crosscheck.paper import proofs
     l3 = proofs.LENGTHS[2]
-    verdicts = [proofs.Verdict("J[1,1]", "(3.15)", proofs.HOLDS, "0"), proofs.Verdict("J[1,2]", "(3.15)", proofs.HOLDS, "0"),
-                proofs.Verdict("J[x]", "(3.14)", proofs.HOLDS, "0"),
-                proofs.Verdict("l3 misprint", "(2.2b)", proofs.MISPRINT, "l3*s3", residual_expr=l3 * proofs.s[2])]
+    if verdicts is None:
+        verdicts = [proofs.Verdict("J[1,1]", "(3.15)", proofs.HOLDS, "0"),
+                    proofs.Verdict("J[1,2]", "(3.15)", proofs.HOLDS, "0"), proofs.Verdict("J[x]", "(3.14)", proofs.HOLDS, "0"),
+                    proofs.Verdict("l3 misprint", "(2.2b)", proofs.MISPRINT, "l3*s3", residual_expr=l3 * proofs.s[2])]
     monkeypatch.setattr(vf.checks, "symbolic_proofs", lambda: types.SimpleNamespace(verdicts=verdicts,
                                                                                      failures=tuple(failures)))
 
@@ -1511,6 +1698,37 @@ def test_the_proofs_check_counts_what_holds_at_the_lengths_and_names_the_errata_
     assert there.figures == {"claims": 4, "hold": 3, "jacobian_entries_hold": 2, "errata_that_vanish_here": []}
     assert there.summary == ("3 of 4 claims hold with these lengths (2 of the 36 entries of (3.15)), each proved for "
                              "all lengths and evaluated at these")
+
+
+def test_the_proofs_evidence_lists_each_claim_with_its_verdict_and_residual_at_the_lengths(monkeypatch):
+    """Two misprints that vanish where l3 = 0 (both named), and a typographical erratum, which has no
+    residual."""
+    from crosscheck.paper import proofs
+    from crosscheck.render import verify as rv
+    l3 = proofs.LENGTHS[2]
+    _proofs(monkeypatch, verdicts=[
+        proofs.Verdict("J[1,1]", "(3.15)", proofs.HOLDS, "0"),
+        proofs.Verdict("l3 misprint", "(2.2b)", proofs.MISPRINT, "l3*s3", residual_expr=l3 * proofs.s[2]),
+        proofs.Verdict("l3 c3 misprint", "(3.14)", proofs.MISPRINT, "l3*c3", residual_expr=l3 * proofs.c[2]),
+        proofs.Verdict("index", "(4.2)", proofs.TYPO, "")])
+    check = vf.checks.proofs_check(ri.robots.catalogue()["staubli_rx160"])        # l3 = 0
+    assert check.summary.endswith("; errata that vanish here: l3 misprint; l3 c3 misprint")
+    assert rv.details(check).splitlines() == [
+        "| equation | claim | verdict | residual |", "|---|---|---|---|",
+        "| (3.15) | J[1,1] | holds | 0 |", "| (2.2b) | l3 misprint | holds | 0 |",
+        "| (3.14) | l3 c3 misprint | holds | 0 |", "| (4.2) | index | typographical |  |"]
+    assert rv.details(check).endswith("|\n")
+
+
+def test_the_crosscheck_evidence_is_the_error_table_then_the_near_singular_table_of_its_run():
+    from crosscheck.render import verify as rv
+    from crosscheck.render.tables import errors_table, near_singular_table
+    check = vf.checks.crosscheck_check(KR16, 20, 5, ("pinocchio",))
+    text = rv.details(check)
+    assert text == errors_table([check.data]) + "\n" + near_singular_table([check.data]) + "\n"
+    errors, near, end = text.split("\n\n")                     # each table a block, a blank line after each
+    assert errors.startswith("| robot | library | model path |") and near.startswith("| robot | set |")
+    assert end == "" and any(rec.near for rec in check.data.records)
 
 
 def test_the_proofs_check_fails_when_our_own_derivations_disagree(monkeypatch):

@@ -111,6 +111,24 @@ def test_expand_text_from_a_folder(tmp_path):
     assert _length_mm(e.urdf) == 500.0
 
 
+def test_expand_text_is_read_as_a_file_in_the_current_folder_by_default_with_its_arguments(tmp_path, monkeypatch):
+    (tmp_path / "urdf").mkdir()
+    (tmp_path / "urdf" / "macro.xacro").write_text(MACRO, encoding="utf-8")
+    text = TOP.replace("$(find {package})/urdf/macro.xacro", "urdf/macro.xacro")
+    monkeypatch.chdir(tmp_path)
+    assert _length_mm(xc.expand_text(text).urdf) == 500.0
+    assert _length_mm(xc.expand_text(text, tmp_path, {"length": "0.25"}).urdf) == 250.0
+    with pytest.raises(TypeError) as exc:
+        xc.expand_text(text.encode("utf-8"))
+    assert str(exc.value) == "text must be a str, got bytes"
+
+
+def test_the_packages_a_text_uses_are_each_named_once_in_order():
+    text = '<a f="$(find b_pkg)/x"/><a f="$(find  a_pkg )/y"/><a f="$(find b_pkg)/z"/>'
+    assert xc.packages_used(text) == ["a_pkg", "b_pkg"]
+    assert xc.packages_used(TOP.replace("$(find {package})", "urdf")) == []
+
+
 # -- a description is data: what it may evaluate and read ------------------------------------------
 
 HEAD = '<?xml version="1.0"?>\n<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">\n'
