@@ -44,8 +44,8 @@ another): per stage, the commit it copied, its time, the files and tests, each m
 and the diff of each one not detected.  The work directory goes with the checkout; the record does not:
 a stage without a directory is rendered from it, and --resume recreates the stage's copy from its
 commit (git archive) and runs only the mutants the record has not, so that a stage longer than one
-sitting is finished over several.  --recheck --stage NAME runs again, in a copy of the current commit's
-tree (its tests), the mutants the record has as not detected (survived, no tests, ...) and every mutant
+sitting is finished over several.  --recheck --stage NAME runs again, in a copy of HEAD's tree (its
+committed tests), the mutants the record has as not detected (survived, no tests, ...) and every mutant
 of a function whose source differs from the recorded commit's (of a whole file, where it differs outside
 its functions: those mutants are not the record's); the others keep their status, and the record names
 the earlier commits whose results it keeps.
@@ -992,8 +992,8 @@ def recheck_record(record: StageRecord, head: str) -> tuple[StageRecord, set[str
     """(the record to recheck at commit `head`, the functions to run afresh): the same stage, copied
     from `head`; the mutants of a function whose source differs from the record's commit
     (`changed_functions`) are not the record's: they leave the record and all run again."""
-    if head.endswith("+changes") or head == "unknown":
-        raise SystemExit(f"--recheck: the tree has uncommitted changes ({head}); commit them first")
+    if head == "unknown":
+        raise SystemExit("--recheck: no commit to copy (git rev-parse HEAD failed)")
     changed = changed_functions(record.commit, head, record.only_mutate)
     same = list(dict.fromkeys([*record.same_mutants_as, record.commit]))
     keep = [m for m in record.status if not _of(m, changed)]
@@ -1002,11 +1002,18 @@ def recheck_record(record: StageRecord, head: str) -> tuple[StageRecord, set[str
                        [c for c in same if c != head]), changed
 
 
+def _git(*args: str) -> str:
+    return subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True).stdout.strip()
+
+
+def _head() -> str:
+    """HEAD's commit (a copy made by `recreate_stage` is its tree, whatever the work tree holds)."""
+    return _git("rev-parse", "--short", "HEAD") or "unknown"
+
+
 def _commit() -> str:
-    """The tree's commit, with "+changes" if the work tree differs from it."""
-    run = lambda *a: subprocess.run(["git", *a], cwd=ROOT, capture_output=True, text=True).stdout.strip()
-    head = run("rev-parse", "--short", "HEAD") or "unknown"
-    return head + ("+changes" if run("status", "--porcelain", "--", *COPY) else "")
+    """The work tree's commit, with "+changes" if the work tree differs from it."""
+    return _head() + ("+changes" if _git("status", "--porcelain", "--", *COPY) else "")
 
 
 def copy_tree(dest: Path) -> None:
@@ -1391,7 +1398,7 @@ def main(argv: list[str] | None = None) -> int:
                     raise SystemExit(f"--recheck: {args.results} has no record of stage {stage.name}")
                 if (sdir / "mutants").is_dir():          # what its directory has, into the record first
                     fold_stage(work, sdir, stage.globs, stage.name, records)
-                record, changed = recheck_record(records[stage.name], _commit())
+                record, changed = recheck_record(records[stage.name], _head())
                 records[stage.name] = record
                 recreate_stage(sdir, record)
                 before = record.seconds
