@@ -95,6 +95,26 @@ def test_a_margin_is_signed_and_names_the_joint_and_via_point():
     assert not sc.feasible(tight, s) and fz.JOINT_NAMES[j] in mt.where()
 
 
+def test_a_through_lins_margin_takes_the_designed_configuration_at_its_singular_via_point():
+    """At the via-point on θ'5 = 0 OPW determines only θ'4 + θ'6: the margin of IRB-1400's THROUGH LIN
+    is that of its start and of the path that takes the configuration it was designed through there
+    and OPW's continuous branches elsewhere (`scenarios.following`), computed here from the joint values."""
+    robot = CATALOGUE["irb1400"]
+    s = {x.name: x for x in _judged(robot)}["wrist: through θ'5 = 0"]
+    how = sc.following(s)
+    k = s.singular_via_point
+    assert how.skip == {k} and set(how.fixed) == {k}
+    (path,) = fz.follow(s.theta_start, fz.branches(robot, s.poses), how)
+    assert np.array_equal(path.theta[k], s.singular_theta)
+    q = np.vstack([s.theta_start, path.theta])       # row 0: the start (via_point −1)
+    lim = robot.limits_array
+    m = np.minimum(q - lim[:, 0], lim[:, 1] - q)
+    row, joint = np.unravel_index(int(np.argmin(m)), m.shape)
+    expected = fz.LimitMargin(float(m[row, joint]), int(row) - 1, int(joint))
+    assert fz.lin_margin(robot, s.theta_start, s.poses, how) == expected
+    assert sc.limit_margin(robot, s) == expected and expected.margin >= sc.LIN_LIMIT_MARGIN
+
+
 def test_a_pose_out_of_reach_makes_the_lin_infeasible():
     robot = CATALOGUE["irb1400"]
     s = {x.name: x for x in _judged(robot)}["random LIN 1"]

@@ -4,12 +4,15 @@ random LINs (crosscheck.ik.scenarios)."""
 import dataclasses
 import functools
 import math
+import re
 
 import numpy as np
 import pytest
 
 import ref_impl as ri
+from crosscheck import libraries as lib
 from crosscheck.ik import scenarios as sc
+from crosscheck.ik import truth
 from crosscheck.ik.scenarios import GuardBranch, Locus, LocusZero, ScenarioKind
 from crosscheck.paper.numbers import SECTION4
 from ref_impl import ik
@@ -123,6 +126,19 @@ def test_guard_offsets_and_zero_of_guard_agree_with_apply_guards(name):
             if fires:
                 assert sc.zero_of_guard(robot, z.branch.logged_as, p) == z
                 assert abs(z.offset(robot, corrected)) == pytest.approx(DELTA, abs=root_atol_rad())
+
+
+def test_guard_offsets_are_taken_in_float64_and_infinite_where_the_shoulder_has_no_root(rng):
+    robot = ri.IRB1400
+    # θ'2 = −1.5 rad: (4.2) has no real Θ'3** for IRB-1400 there
+    assert np.isnan(ri.singular_theta3_double_star(robot, -1.5)).all()
+    q = np.array([0.1, -1.5, 0.3, 0.2, 0.4, 0.5])
+    off = sc.guard_offsets(robot, q)
+    assert off.dtype == np.float64 and off[Locus.SHOULDER.factor] == math.inf
+    assert off[Locus.WRIST.factor] == abs(math.remainder(q[4], math.pi))
+    # a float32 θ' is promoted first: its offsets are those of the same values in float64
+    for q32 in rng.uniform(-2.0, 2.0, (5, 6)).astype(np.float32):
+        assert np.array_equal(sc.guard_offsets(robot, q32), sc.guard_offsets(robot, q32.astype(np.float64))), q32
 
 
 def test_irb1400_keeps_the_scenario_names_of_its_reports():
@@ -400,6 +416,132 @@ def test_joint_distance_hook_measures_against_any_nearest_solution(irb1400):
     calls = []
     sc.joint_distances(irb1400, lambda robot, theta, T: calls.append((robot, T)) or theta)
     assert len(calls) == sum(int(np.sum(~np.isnan(x.trajectory.theta[:, 0]))) for x in irb1400)
+
+
+# -- a small run: the result's accessors, the joint-distance hook, the report's assembly ---------
+
+#: IRB-1400's singular home, its two THROUGH LINs and one random LIN, by the guarded and the plain
+#: iteration (the plain one stops on the first three): every accessor has records to choose between.
+HOME, WRIST_THROUGH, SHOULDER_THROUGH, RANDOM_1 = SMALL_SCENARIOS = (
+    "wrist: from the singular home (Fig. 4)", "wrist: through θ'5 = 0", "shoulder: through Θ'3(1)** (Fig. 6)",
+    "random LIN 1")
+SMALL_METHODS = (sc.GUARDED, "plain")
+
+
+@pytest.fixture(scope="module")
+def small() -> sc.IKScenariosResult:
+    by_name = _by_name("irb1400")
+    scen = tuple(by_name[n] for n in SMALL_SCENARIOS)
+    methods = {m: sc.METHODS[m] for m in SMALL_METHODS}
+    records = tuple(r for s in scen for r in sc.run_scenario(ri.IRB1400, s, methods))
+    return sc.IKScenariosResult(ri.IRB1400, sc.SCENARIO_SEED, scen, records)
+
+
+def _pairs(records) -> list:
+    return [(r.scenario, r.method) for r in records]
+
+
+def test_a_result_gives_each_record_by_scenario_and_method(small):
+    assert list(small) == list(small.records) and len(small) == len(SMALL_SCENARIOS) * len(SMALL_METHODS)
+    assert _pairs(small) == [(s, m) for s in SMALL_SCENARIOS for m in SMALL_METHODS]
+    for name in SMALL_SCENARIOS:
+        assert small.scenario(name) is _by_name("irb1400")[name]
+        assert small.record(name).method == sc.GUARDED and small.record(name).scenario == name
+        for m in SMALL_METHODS:
+            assert (small.record(name, m).scenario, small.record(name, m).method) == (name, m)
+    with pytest.raises(KeyError, match="no record of scenario 'random LIN 1' by method 'svd'"):
+        small.record(RANDOM_1, "svd")
+    with pytest.raises(KeyError, match="no scenario named 'random LIN 2'"):
+        small.scenario("random LIN 2")
+
+
+def test_select_keeps_the_records_of_a_method_kinds_and_locus_in_order(small):
+    g, p = SMALL_METHODS
+    assert _pairs(small.select()) == _pairs(small)
+    assert _pairs(small.select(method=p)) == [(s, p) for s in SMALL_SCENARIOS]
+    assert _pairs(small.select(kinds=[ScenarioKind.THROUGH])) == [
+        (WRIST_THROUGH, g), (WRIST_THROUGH, p), (SHOULDER_THROUGH, g), (SHOULDER_THROUGH, p)]
+    assert _pairs(small.select(method=g, kinds=(k for k in (ScenarioKind.HOME, ScenarioKind.RANDOM)))) == [
+        (HOME, g), (RANDOM_1, g)]
+    assert _pairs(small.select(locus=Locus.WRIST)) == [(HOME, g), (HOME, p), (WRIST_THROUGH, g), (WRIST_THROUGH, p)]
+    assert _pairs(small.select(method=p, kinds=[ScenarioKind.THROUGH], locus=Locus.SHOULDER)) == [(SHOULDER_THROUGH, p)]
+    assert small.select(kinds=[ScenarioKind.BESIDE]) == [] and small.select(locus=Locus.ELBOW) == []
+
+
+def test_trajectories_are_the_start_and_the_solution_of_one_method_on_the_kinds(small):
+    traj = small.trajectories([ScenarioKind.THROUGH])
+    assert list(traj) == [WRIST_THROUGH, SHOULDER_THROUGH]
+    for name, (theta0, res) in traj.items():
+        assert theta0 is small.scenario(name).theta_start and res is small.record(name).trajectory
+    plain = small.trajectories([ScenarioKind.HOME, ScenarioKind.RANDOM], method="plain")
+    assert list(plain) == [HOME, RANDOM_1]
+    for name, (theta0, res) in plain.items():
+        assert theta0 is small.scenario(name).theta_start and res is small.record(name, "plain").trajectory
+
+
+def test_worst_gripper_error_is_the_largest_over_the_solved_singular_records(small):
+    guarded = [small.record(n).max_gripper_error_mm for n in (HOME, WRIST_THROUGH, SHOULDER_THROUGH)]
+    assert small.worst_gripper_error_mm() == max(guarded)
+    # the plain iteration stops at the home's first via-point: it has no gripper error, and the
+    # worst is that of the via-points it solved before stopping on the THROUGH LINs
+    assert math.isnan(small.record(HOME, "plain").max_gripper_error_mm)
+    assert small.worst_gripper_error_mm("plain") == max(
+        small.record(n, "plain").max_gripper_error_mm for n in (WRIST_THROUGH, SHOULDER_THROUGH))
+    assert math.isnan(small.worst_gripper_error_mm("svd"))          # no record of that method
+
+
+def test_via_point_joint_distances_are_the_largest_joint_difference_to_the_given_solution(small):
+    s, r = small.scenario(SHOULDER_THROUGH), small.record(SHOULDER_THROUGH, "plain")
+    theta = r.trajectory.theta
+    solved = ~np.isnan(theta[:, 0])
+    assert 0 < solved.sum() < len(theta)              # the plain iteration stopped on the way
+    calls = []
+
+    def start(robot, q, T):                           # the LIN's start as every via-point's solution
+        calls.append((robot, q, T))
+        return list(s.theta_start)
+    d = sc.via_point_joint_distances(ri.IRB1400, s, r.trajectory, start)
+    assert d.shape == (len(s.poses),) and np.isnan(d[~solved]).all()
+    assert d[solved].tolist() == [max(abs(a - b) for a, b in zip(q, s.theta_start)) for q in theta[solved]]
+    # the hook is asked once per solved via-point, with the robot, the solution and the pose
+    assert len(calls) == solved.sum() and all(robot is ri.IRB1400 for robot, _, _ in calls)
+    for (_, q, T), k in zip(calls, np.flatnonzero(solved)):
+        assert np.array_equal(q, theta[k]) and np.array_equal(T, s.poses[k]), k
+    with pytest.raises(ValueError, match=re.escape("nearest must return θ' of shape (6,), got (3,)")):
+        sc.via_point_joint_distances(ri.IRB1400, s, r.trajectory, lambda robot, q, T: q[:3])
+    other = small.scenario(RANDOM_1)
+    with pytest.raises(ValueError, match=re.escape(
+            f"trajectory has {len(theta)} via-points, scenario 'random LIN 1' {len(other.poses)}")):
+        sc.via_point_joint_distances(ri.IRB1400, other, r.trajectory, start)
+
+
+def test_joint_distances_measure_every_record_against_its_own_scenario(small):
+    robots = []
+
+    def shifted(robot, q, T):                         # a "nearest solution" 0.01 rad away in θ'6
+        robots.append(robot)
+        return q + np.array([0.0, 0.0, 0.0, 0.0, 0.0, 0.01])
+    dist = sc.joint_distances(small, shifted)
+    assert list(dist) == _pairs(small)
+    assert robots and all(robot is ri.IRB1400 for robot in robots)
+    for r in small:
+        expected = sc.via_point_joint_distances(ri.IRB1400, small.scenario(r.scenario), r.trajectory, shifted)
+        assert np.array_equal(dist[(r.scenario, r.method)], expected, equal_nan=True), (r.scenario, r.method)
+
+
+def test_the_ik_report_is_the_run_and_opws_truth_of_each_record(monkeypatch, small):
+    # build_ik runs every scenario by every method (the report's run): here run_all gives the small run
+    assert "opw" in lib.available()                   # a required dependency of the suite
+    asked = []
+    monkeypatch.setattr(sc, "run_all", lambda robot: asked.append(robot) or small)
+    report = sc.build_ik(ri.IRB1400)
+    assert asked == [ri.IRB1400] and report.scenarios is small
+    assert repr(report.truth) == repr(truth.truth_rows(small)) and len(report.truth) == len(small)
+    assert report.failures == small.failures
+    # without OPW the report has no truth, and the same run
+    monkeypatch.setattr(lib, "available", lambda: tuple(n for n in lib.REGISTRY if n != "opw"))
+    report = sc.build_ik(ri.IRB1400)
+    assert report.scenarios is small and report.truth is None
 
 
 # -- every branch of the guards, exercised -------------------------------------------------------
