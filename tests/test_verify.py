@@ -5,10 +5,12 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import errno
 import importlib
 import io
 import json
 import math
+import os
 import re
 from pathlib import Path
 
@@ -415,6 +417,24 @@ def test_an_opw_file_is_witnessed_by_its_closed_form_and_its_direct_map_within_t
     assert figures == {"dh_direct_map_max_diff_mm": abs(moved.l2 - direct.l2)}
 
 
+#: The head of the pose check's evidence table in verify.md.
+POSE_TABLE_HEAD = ["| witness | max \\|Δp\\| [mm] | bound [mm] | max \\|ΔR\\| | bound | Jacobian error / bound |",
+                   "|---|---|---|---|---|---|"]
+
+
+def test_the_pose_evidence_of_an_opw_file_shows_no_jacobian_error_for_its_fk_only_witnesses():
+    """The closed form and the direct map give a pose but no Jacobian: their rows say so with a dash."""
+    from crosscheck.render import verify as rv
+    source = vf.load(KR6_OPW, kind="opw")
+    info, fit = vf.classify_source(source)
+    check = vf.checks.pose_check(source, info, fit, 20, np.random.default_rng(SEED), None)
+    rows = check.figures["witnesses"]
+    assert [r["witness"] for r in rows] == OPW_WITNESSES and not any("jacobian_ratio_max" in r for r in rows)
+    assert rv.details(check) == "\n".join(POSE_TABLE_HEAD + [
+        f"| {r['witness']} | {r['position_max_mm']:.3g} | {r['position_bound_mm']:.3g} | {r['rotation_max']:.3g} | "
+        f"{r['rotation_bound']:.3g} | — |" for r in rows]) + "\n"
+
+
 def test_opw_file_with_b_is_outside_with_a_lateral_offset(tmp_path):
     p = write(tmp_path, "opw_parameters_x.yaml", KR6_OPW.replace("b:   0.000", "b:   0.040"))
     code, out, _ = run_cli([str(p)])
@@ -763,14 +783,19 @@ def test_the_json_object_holds_what_was_read_the_model_and_every_check_as_it_was
 
 
 def test_the_loci_table_shows_an_unreachable_locus_without_a_witness():
+    """Under its header, one row per locus; a locus without a witness has neither "witness" nor
+    "sigma_ratio" in its figures (as loci_check leaves it) and empty cells for both."""
     from crosscheck.render import verify as rv
     figures = {"wrist": {"reachable": True, "witness": [0.0, 0.0, 0.0, 0.0, 0.0, math.pi / 2],
                          "sigma_ratio": {"pinocchio": 1.25e-17, "rtb": 3e-16}, "nearest_random_sample": 0.01234},
-               "elbow": {"reachable": False, "witness": None, "sigma_ratio": {}, "nearest_random_sample": 0.5},
+               "elbow": {"reachable": False, "nearest_random_sample": 0.5},
                "shoulder": {"reachable": True, "witness": [0.1, 0.2, 0.3, 0.4, 0.5, 0.6],
                             "sigma_ratio": {"pinocchio": 2e-16}, "nearest_random_sample": 1.0}}
     table = rv._loci_details(vf.Check("loci", vf.checks.Verdict.AGREES, 3, "reachable: wrist, shoulder", figures))
-    assert table.splitlines()[2:] == [
+    assert table.splitlines()[:2] == [
+        "| locus | reachable | witness θ' [deg] | σmin/σmax of each library's ⁶J₆ there | nearest random sample "
+        "(distance, `singular_distances`) |", "|---|---|---|---|---|"]
+    assert table.endswith(" |\n") and table.splitlines()[2:] == [
         "| wrist | yes | 0.00, 0.00, 0.00, 0.00, 0.00, 90.00 | pinocchio: 1.2e-17, rtb: 3.0e-16 | 0.0123 |",
         "| elbow | no |  |  | 0.5 |",
         "| shoulder | yes | 5.73, 11.46, 17.19, 22.92, 28.65, 34.38 | pinocchio: 2.0e-16 | 1 |"]
@@ -923,6 +948,72 @@ def test_a_new_report_folder_is_made_with_its_parents_and_the_default_one_is_nam
     Path("verify-r").write_text("mine", encoding="utf-8")
     with pytest.raises(vf.output.ReportDirError, match="^report folder verify-r: an existing file"):
         vf.prepare_report_dir(None, "r")
+
+
+def test_a_folder_below_a_file_is_refused_with_the_systems_reason(tmp_path):
+    (tmp_path / "a_file").write_text("mine", encoding="utf-8")
+    out = tmp_path / "a_file" / "below"
+    with pytest.raises(vf.output.ReportDirError) as exc:
+        vf.prepare_report_dir(out, "r")
+    assert str(exc.value) == f"--out {out}: cannot be created ({os.strerror(errno.ENOTDIR)})"
+
+
+@pytest.mark.parametrize("error, shown", [
+    (PermissionError(errno.EACCES, os.strerror(errno.EACCES), "x"), os.strerror(errno.EACCES)),  # not its repr
+    (OSError("device gone"), "device gone"),                             # an error without a reason: its text
+])
+def test_a_folder_that_cannot_be_read_or_written_is_refused_with_the_reason(tmp_path, monkeypatch, error, shown):
+    """The permission bits do not bind root, so the folder's refusal is made by the two calls that meet
+    it: listing an existing folder, and making the probe file in it (never elsewhere: a probe in the
+    system's temporary folder would say nothing about the report's)."""
+    from crosscheck.verify import output
+    old = _earlier_report(tmp_path / "old")
+    real_iterdir, real_mkstemp = Path.iterdir, output.tempfile.mkstemp
+
+    def unreadable(self):
+        if self == old:
+            raise error
+        return real_iterdir(self)
+
+    with monkeypatch.context() as m:
+        m.setattr(Path, "iterdir", unreadable)
+        with pytest.raises(vf.output.ReportDirError) as exc:
+            vf.prepare_report_dir(old, "r")
+    assert str(exc.value) == f"--out {old}: cannot be read ({shown})"
+
+    def unwritable(*args, dir=None, **kw):
+        if dir is not None and Path(dir).is_relative_to(tmp_path):
+            raise error
+        return real_mkstemp(*args, dir=dir, **kw)
+
+    monkeypatch.setattr(output.tempfile, "mkstemp", unwritable)
+    (tmp_path / "empty").mkdir()
+    for out in (old, tmp_path / "empty", tmp_path / "new"):
+        with pytest.raises(vf.output.ReportDirError) as exc:
+            vf.prepare_report_dir(out, "r")
+        assert str(exc.value) == f"--out {out}: cannot be written ({shown})"
+
+
+def test_a_probe_left_by_an_interrupted_run_does_not_make_the_folder_foreign(tmp_path, monkeypatch):
+    """The write probe is made in the report folder under TEMP_PREFIX: if the run is stopped before it
+    is removed, the folder is still recognised as an earlier report."""
+    import tempfile
+    folder = _earlier_report(tmp_path / "old")
+    (tmp_path / "system").mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path / "system"))    # the system's temporary folder, here
+    left = []
+
+    def interrupted(path, *args, **kw):
+        left.append(Path(path))
+        raise KeyboardInterrupt
+
+    with monkeypatch.context() as m:
+        m.setattr(os, "unlink", interrupted)
+        with pytest.raises(KeyboardInterrupt):
+            vf.prepare_report_dir(folder, "r")
+    (probe,) = left
+    assert probe.parent == folder and probe.name.startswith(vf.output.TEMP_PREFIX) and probe.is_file()
+    assert vf.prepare_report_dir(folder, "r") == folder and probe.is_file()
 
 
 def test_a_report_file_is_written_beside_its_place_and_renamed_there_and_a_failed_write_leaves_nothing(
@@ -1616,6 +1707,9 @@ def test_the_pose_check_without_a_library_that_reads_urdf_fails_saying_so(kr6_ur
     pos_b, rot_b = vf.pose_bounds(fit.robot, fit, info.rounding_rad)
     assert check.figures == {"samples": n, "jacobian_samples": vf.checks.FLANGE_JACOBIAN_N,
                              "model_position_bound_mm": pos_b, "model_rotation_bound": rot_b}
+    from crosscheck.render import verify as rv
+    assert rv.details(check) == ""                              # no evidence in verify.md, and its table
+    assert rv.DETAILS["pose"](check) == "\n".join(POSE_TABLE_HEAD) + "\n"      # would be the head alone
 
 
 # -- the crosscheck check: FK, ⁶J₆ and det (4.1) against the libraries --------------------------------
