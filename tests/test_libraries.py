@@ -226,3 +226,127 @@ def test_crosscheck_pytorch_kinematics_path_ik_prints_the_librarys_own_defaults(
     assert int(text[1]) == PK_DEFAULTS["max_iterations"] and float(text[2]) == PK_DEFAULTS["lr"]
     assert float(text[3]) == PK_DEFAULTS["regularlization"] and float(text[4]) == PK_DEFAULTS["lm_damping"]
     assert (text[5], text[6]) == (f"{P.TOL_MM / MM_PER_M:.2g}", f"{P.TOL_RAD:.2g}")
+
+
+# -- pytorch-kinematics' chains, providers and autodiff ----------------------------------------------
+
+#: IRB-1400's URDF with oblique joint axes (unit vectors whose entries float32 cannot hold exactly).
+OBLIQUE_AXES = ("0 0.6 0.8", "0.48 0.6 0.64", "1 2 2", "0 0 1", "-0.36 0.48 0.8", "0.6 0 -0.8")
+
+
+def _oblique_urdf(end_link: str = END_FRAME) -> str:
+    head, *tails = urdf_from_robot(IRB).split('<axis xyz="0 0 1"/>')        # after joints 1 … 6
+    assert len(tails) == len(OBLIQUE_AXES)
+    urdf = head + "".join(f'<axis xyz="{axis}"/>{tail}' for axis, tail in zip(OBLIQUE_AXES, tails))
+    return urdf.replace(f'"{END_FRAME}"', f'"{end_link}"')
+
+
+@pytest.mark.parametrize("end_link", [END_FRAME, "tool0"])
+def test_crosscheck_pytorch_kinematics_exact_chain_numbers_its_joints_and_frames_as_the_paper(end_link):
+    """Joint i is "joint{i}" (the names the URDF of a `Robot` gives them, so a dict of joint values
+    means the same to both chains), frame i is the one joint i moves, named after the end link, and the
+    end link hangs on a fixed joint "tip"; every frame's link carries the frame's name."""
+    chain = parse_serial_chain(_oblique_urdf(end_link), end_link)
+    c = pka.chain_from_placements(chain.placements, chain.axes, chain.tip, end_link)
+    assert c.path == "exact" and pka.chain_exact(IRB).path == "exact"
+    joints = [f"joint{i}" for i in range(1, 7)]
+    assert c.chain.get_joint_parameter_names() == joints == pka.chain_from_urdf(urdf_from_robot(IRB)).chain.get_joint_parameter_names()
+    frames = [f"{end_link}/root"] + [f"{end_link}/moving{i}" for i in range(1, 7)] + [end_link]
+    assert c.chain.get_frame_names(exclude_fixed=False) == frames
+    assert c.chain.get_link_names() == frames
+    assert c.chain.find_link(end_link) is c.chain.find_frame(end_link).link
+    tip = c.chain.find_joint("tip")
+    assert tip is c.chain.find_frame(end_link).joint and tip.joint_type == "fixed"
+    assert c.end_index == c.chain.frame_to_idx[end_link]
+
+
+def test_crosscheck_pytorch_kinematics_exact_chain_keeps_oblique_axes_in_float64(rng):
+    """The exact build's joint axes stay float64 (float32 would round 0.6 and 0.8 by ~1e-8)."""
+    chain = parse_serial_chain(_oblique_urdf(), END_FRAME)
+    assert not np.all(np.isin(chain.axes, (-1.0, 0.0, 1.0)))
+    c = pka.chain_from_placements(chain.placements, chain.axes, chain.tip)
+    q = rng.uniform(-np.pi, np.pi, (20, 6))
+    both_float64 = 2 * float64_bounds(chain.reach_mm).fk_atol_mm
+    assert np.abs(pka.forward_kinematics(c, q) - chain.forward_kinematics(q))[:, :3, 3].max() <= both_float64
+    J = pka.jacobian_library(c, q)              # against the general method (3.12)–(3.13): both float64
+    assert np.all(np.abs(J - chain.jacobian(q)) <= 2 * float64_bounds(chain.reach_mm).jac_atol)
+
+
+def test_crosscheck_pytorch_kinematics_providers_are_both_jacobians_of_both_chains(rng):
+    """Four providers, named chain/method, each with its Jacobian (none left out) within its bound."""
+    provs = pka.LIBRARY.providers(IRB)
+    assert [p.path for p in provs] == ["urdf/jacobian()", "urdf/autodiff", "exact/jacobian()", "exact/autodiff"]
+    assert [p.bounds.float32_origins for p in provs] == [True, True, False, False]
+    q = samples.uniform_within_limits(IRB, 10, rng)
+    J_ref = ri.jacobian(IRB, q)
+    for p in provs:
+        assert np.all(np.abs(p.jacobian(q) - J_ref) <= p.jac_atol), p.path
+    urdf = urdf_from_robot(IRB)
+    chained = pka.LIBRARY.chain_providers(urdf, END_FRAME, parse_serial_chain(urdf, END_FRAME))
+    assert [p.path for p in chained] == [p.path for p in provs]
+    for p in chained:
+        assert np.all(np.abs(p.jacobian(q) - J_ref) <= p.jac_atol), p.path
+
+
+def test_crosscheck_pytorch_kinematics_takes_joint_values_of_any_real_dtype():
+    """The adapter's entries turn ints, float32 and long double (joint values, axes) into float64
+    before torch sees them."""
+    c = pka.chain_exact(IRB)
+    q = np.array([[0.5, -0.25, 0.75, 1.0, -0.5, 0.125]])        # exact in float32 and long double
+    T = pka.forward_kinematics(c, q)
+    for same in (q.astype(np.float32), q.astype(np.longdouble), q.tolist()):
+        np.testing.assert_array_equal(pka.forward_kinematics(c, same), T)
+    np.testing.assert_array_equal(pka.jacobian_autodiff(c, q.astype(np.longdouble)), pka.jacobian_autodiff(c, q))
+    np.testing.assert_array_equal(pka.forward_kinematics(c, [[0, 1, 0, 0, 1, 0]]),
+                                  pka.forward_kinematics(c, [[0.0, 1.0, 0.0, 0.0, 1.0, 0.0]]))
+    chain = parse_serial_chain(urdf_from_robot(IRB), END_FRAME)         # its axes are all z: ints say the same
+    whole = pka.chain_from_placements(chain.placements, np.tile([0, 0, 1], (6, 1)), chain.tip)
+    np.testing.assert_array_equal(pka.forward_kinematics(whole, q),
+                                  pka.forward_kinematics(pka.chain_from_placements(chain.placements, chain.axes, chain.tip), q))
+
+
+def test_crosscheck_pytorch_kinematics_autodiff_differentiates_the_fk_itself(rng):
+    """The autodiff Jacobian goes through torch's own autograd of the FK (`analytical_grad=False`),
+    not the library's analytical backward (the geometric Jacobian `jacobian()` also uses): so the FK
+    it differentiates is twice differentiable.  Joint 1 turns about z₀ through the origin, so
+    ∂²p_x/∂θ'₁² = −p_x and ∂²p_y/∂θ'₁² = −p_y."""
+    import torch
+    c = pka.chain_exact(IRB)
+    th = pka._tensor(samples.uniform_within_limits(IRB, 5, rng)).requires_grad_(True)
+    atol_m = float64_bounds(IRB.reach_mm).fk_atol_mm / MM_PER_M
+    for k in (0, 1):
+        p = pka._fk_tensor(c, th)[:, :3, 3]                                 # [m]
+        first, = torch.autograd.grad(p[:, k].sum(), th, create_graph=True)
+        second, = torch.autograd.grad(first[:, 0].sum(), th)
+        assert (second[:, 0] + p[:, k]).abs().max().item() <= atol_m
+
+
+def test_crosscheck_pytorch_kinematics_keeps_what_its_parser_prints_as_notes(capsys):
+    """A URDF tag the parser does not model: its line goes to `parser_notes[end link]`, not the terminal."""
+    urdf = urdf_from_robot(IRB).replace('<axis xyz="0 0 1"/>', '<axis xyz="0 0 1"/><calibration_tag/>', 1)
+    pka.chain_from_urdf(urdf, END_FRAME)
+    assert pka.parser_notes[END_FRAME] == 'Unknown tag "calibration_tag" in /robot[@name=\'irb1400\']/joint[@name=\'joint1\']\n'
+    assert capsys.readouterr() == ("", "")
+    pka.chain_from_urdf(urdf_from_robot(IRB), END_FRAME)
+    assert pka.parser_notes[END_FRAME] == ""
+
+
+# -- the gates every PATH_IK shares ------------------------------------------------------------------
+
+def test_crosscheck_path_ik_inputs_name_the_argument_its_shape_and_unit():
+    T = ri.forward_kinematics(IRB, np.zeros((1, 6)))
+    theta, T_out = libraries.path_inputs([[0] * 6], T)
+    assert theta.dtype == T_out.dtype == np.float64 and np.array_equal(T_out, T)
+    with pytest.raises(TypeError, match=r"^theta_prev must be a real array of shape \(\.\.\., 6\) \[rad\], got dtype <U1"):
+        libraries.path_inputs([["a"] * 6], T)
+    with pytest.raises(TypeError, match=r"^T6 must be a real array of shape \(m, 4, 4\) \[mm\], got dtype <U4 \(str\)$"):
+        libraries.path_inputs(np.zeros((1, 6)), "pose")
+    bad = T.copy()
+    bad[0, 1, 2] = np.nan
+    with pytest.raises(ValueError, match=r"^T6 must be finite \[mm\], got nan at index \(0, 1, 2\)$"):
+        libraries.path_inputs(np.zeros((1, 6)), bad)
+    with pytest.raises(TypeError, match=r"^tol_mm must be a real number \[mm\], got str 'a'$"):
+        libraries.path_tolerances("a", 1.0)
+    with pytest.raises(TypeError, match=r"^tol_rad must be a real number \[rad\], got NoneType None$"):
+        libraries.path_tolerances(1.0, None)
+    assert libraries.path_tolerances(1, 2) == (1.0, 2.0)

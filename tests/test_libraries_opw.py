@@ -184,3 +184,24 @@ def test_crosscheck_opw_and_rtb_in_the_engine(name):
     opw_records = [r for r in result.records if r.library == "opw"]
     assert opw_records and all(r.fk_ok and np.isfinite(r.fk_pos_max_mm) for r in opw_records)
     assert all([name for name, _ in r.checks()] == ["fk"] for r in opw_records)     # FK only: no vacuous J pass
+
+
+def test_crosscheck_opw_path_ik_says_what_it_does_and_counts_no_iterations():
+    peer, = opw.path_ik(ri.IRB1400, 1.0, 1.0)
+    assert (peer.library, peer.method, peer.iterative) == ("opw", "analytic, nearest branch", False)
+    assert peer.settings == ("every analytic branch (Robot.reach), the one nearest the previous solution "
+                             "(max joint distance modulo 2π), joint limits not applied")
+    q = np.array([[0.3, -0.4, 0.5, 0.7, -0.9, 0.4], [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]])
+    step = peer.solve(q, ri.forward_kinematics(ri.IRB1400, q))
+    assert step.success.tolist() == [True, True]
+    assert step.iterations.dtype == np.int64 and step.iterations.tolist() == [0, 0]
+
+
+def test_crosscheck_opw_continuity_names_theta_prev_and_the_branch_shapes_in_its_errors():
+    b = opw.inverse_kinematics(ri.IRB1400, ri.forward_kinematics(ri.IRB1400, np.zeros((1, 6))))
+    with pytest.raises(ValueError, match=r"^theta_prev must have shape \(\.\.\., 6\) \[rad\], got \(1, 5\)$"):
+        opw.nearest_continuation(np.zeros((1, 5)), b)
+    with pytest.raises(TypeError, match=r"^theta_prev must be a real array of shape \(\.\.\., 6\) \[rad\]"):
+        opw.nearest_continuation("zero", b)
+    with pytest.raises(ValueError, match=r"^branches \(1, 8, 6\) must hold 8 branches per row of theta_prev \(2, 6\)$"):
+        opw.nearest_continuation(np.zeros((2, 6)), b)
