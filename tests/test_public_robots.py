@@ -367,9 +367,281 @@ def test_the_corpus_result_joins_the_rows_in_the_manifests_order_with_its_n_seed
     from crosscheck import defaults
     rows = [corpus.CorpusRow(e, None, "not read here") for e in ENTRIES]
     joined = corpus.public_robots(corpus.CORPUS, rows)
-    assert (joined.n, joined.seed, joined.rows) == (corpus.CORPUS_N, defaults.DEFAULT_SEED, tuple(rows))
+    assert (joined.root, joined.n, joined.seed, joined.rows) == (corpus.CORPUS, corpus.CORPUS_N, defaults.DEFAULT_SEED,
+                                                                 tuple(rows))
     assert joined.repositories == tuple(dict.fromkeys(e.repository for e in ENTRIES)) and len(joined.repositories) > 5
     other = corpus.public_robots(corpus.CORPUS, rows, n=7, seed=3)
     assert (other.n, other.seed) == (7, 3)
     with pytest.raises(ValueError, match=rf"rows must be the manifest's robots in its order \({len(ENTRIES)}\)"):
         corpus.public_robots(corpus.CORPUS, rows[::-1])
+
+
+# -- reading a corpus robot, its OPW file and the bounds they are compared within -----------------
+
+def _family_only(source, info, fit, n, seed, libraries):
+    """run_checks with the checks left out: the family verdict alone (what reading a row decides)."""
+    return vf.VerifyResult(source, info, fit, (), n, seed)
+
+
+def _manifest_robot(robot_id: str) -> dict:
+    """A robot of manifest.json as written there (paths relative to the corpus root)."""
+    doc = json.loads((corpus.CORPUS / "manifest.json").read_text(encoding="utf-8"))
+    return next(r for r in doc["robots"] if r["id"] == robot_id)
+
+
+def test_a_corpus_robot_is_read_with_the_manifests_tip_base_and_packages_and_its_opw_file_without_them(
+        monkeypatch, tmp_path):
+    """The M-10iA's URDF mounted 0.5 m up on a `world` link, the manifest naming base_link and flange:
+    the chain runs between those two; the package's OPW file (which has no links) is read without
+    them; a xacro that needs a --package-path reads with the manifest's and, without it, is a row's
+    one-line error, verify's own message."""
+    monkeypatch.setattr(corpus, "run_checks", _family_only)
+    m10ia = BY_ID["fanuc_m10ia"]
+    urdf = vf.load(m10ia.file).urdf
+    head, tag, rest = urdf.partition('<robot name="fanuc_m10ia">')
+    assert tag
+    mounted = tmp_path / "m10ia_on_world.urdf"
+    mount = ('<link name="world"/><joint name="world-base_link" type="fixed"><parent link="world"/>'
+             '<child link="base_link"/><origin xyz="0 0 0.5"/></joint>')
+    mounted.write_text(head + tag + mount + rest, encoding="utf-8")
+    entry = dataclasses.replace(m10ia, file=mounted, base="base_link", tip="flange")
+    result, error = corpus._verify(entry.file, entry, FEW_N, 7)
+    assert error == "" and result.in_family and (result.chain.base, result.chain.tip) == ("base_link", "flange")
+    opw, error = corpus._verify(entry.opw, entry, FEW_N, 7)
+    assert error == "" and opw.source.opw is not None and opw.in_family
+
+    abb = BY_ID["abb_irb120_3_58"]
+    result, error = corpus._verify(abb.file, abb, FEW_N, 7)
+    assert error == "" and result.in_family
+    with pytest.raises(vf.VerifyInputError) as refused:
+        vf.load(abb.file)
+    message = " ".join(str(refused.value).split())
+    assert "$(find abb_resources)" in message
+    assert corpus._verify(abb.file, dataclasses.replace(abb, package_paths=()), FEW_N, 7) == (None, message)
+
+
+def test_the_corpus_is_verified_row_by_row_at_its_n_and_seed(monkeypatch, tmp_path):
+    """build_public_robots on a corpus of two robots (a manifest beside links to their repositories):
+    each row verified at the corpus's n and seed (the OPW file too), with no error, in the manifest's
+    order; without a seed, the suite's default."""
+    from crosscheck import defaults
+    monkeypatch.setattr(corpus, "run_checks", _family_only)
+    doc = json.loads((corpus.CORPUS / "manifest.json").read_text(encoding="utf-8"))
+    robots = [_manifest_robot("kinova_j2n6s300"), _manifest_robot("fanuc_m10ia")]
+    dirs = [r["dir"] for r in robots]
+    doc = {"repositories": [r for r in doc["repositories"] if r["dir"] in dirs], "robots": robots}
+    (tmp_path / "manifest.json").write_text(json.dumps(doc), encoding="utf-8")
+    for d in dirs:
+        (tmp_path / d).symlink_to(corpus.CORPUS / d, target_is_directory=True)
+    result = corpus.build_public_robots(tmp_path, n=FEW_N, seed=3)
+    assert (result.root, result.n, result.seed) == (tmp_path, FEW_N, 3)
+    assert [row.entry.id for row in result.rows] == ["kinova_j2n6s300", "fanuc_m10ia"]
+    assert [x.dir for x in result.repositories] == dirs
+    kinova, m10ia = result.rows
+    assert (kinova.error, kinova.result.n, kinova.result.seed, kinova.opw) == ("", FEW_N, 3, None)
+    assert kinova.result.source.path == str(tmp_path / robots[0]["file"]) and kinova.as_expected
+    assert (m10ia.error, m10ia.result.n, m10ia.result.seed) == ("", FEW_N, 3) and m10ia.as_expected
+    assert (m10ia.opw.error, m10ia.opw.result.n, m10ia.opw.result.seed, m10ia.opw.agrees) == ("", FEW_N, 3, True)
+    default = corpus.build_public_robots(tmp_path, n=FEW_N)
+    assert default.seed == defaults.DEFAULT_SEED
+    assert [row.result.seed for row in default.rows] == [defaults.DEFAULT_SEED] * 2
+    assert default.rows[1].opw.result.seed == defaults.DEFAULT_SEED
+
+
+def test_an_opw_file_with_a_lateral_offset_its_urdf_lacks_is_off_by_that_offset_at_every_configuration(
+        monkeypatch, tmp_path):
+    """The M-10iA's yaml with b = 0.05 m (its URDF has none): the OPW flange moves by |b| sideways,
+    its orientation not at all, so the largest position difference is 50 mm (within the comparison's
+    own bound) and the rotation within its bound; the yaml is outside the family, so no DH difference.
+    The flanges are compared at OPW_COMPARE_N configurations drawn with the seed within the URDF's
+    limits."""
+    from ref_impl import robots as rb
+    monkeypatch.setattr(corpus, "run_checks", _family_only)
+    entry = BY_ID["fanuc_m10ia"]
+    text = entry.opw.read_text(encoding="utf-8")
+    assert "  b: 0.0\n" in text
+    shifted = tmp_path / entry.opw.name
+    shifted.write_text(text.replace("  b: 0.0\n", "  b: 0.05\n"), encoding="utf-8")
+    urdf, _ = corpus._verify(entry.file, entry, FEW_N, 7)
+    drawn = []
+    opw_fk = rb.opw_forward_kinematics
+    monkeypatch.setattr(rb, "opw_forward_kinematics", lambda params, q: drawn.append(q) or opw_fk(params, q))
+    c = corpus.compare_opw(dataclasses.replace(entry, opw=shifted), urdf, FEW_N, 7)
+    assert c.error == "" and not c.result.in_family and c.result.robot is None and c.agrees is False
+    assert abs(c.position_max_mm - 50.0) <= c.bound_mm and c.rotation_max <= c.rotation_bound
+    assert math.isnan(c.dh_difference_mm)
+    (q,) = drawn
+    lower, upper = urdf.chain.lower, urdf.chain.upper
+    assert np.array_equal(q, np.random.default_rng(7).uniform(lower, upper, size=(corpus.OPW_COMPARE_N, 6)))
+    assert np.all((lower <= q) & (q <= upper))
+
+
+def test_an_opw_file_is_read_as_utf8_whatever_the_locale(monkeypatch, ascii_locale):
+    """The M-10iA's yaml names its paper's author, Brandstötter, in UTF-8: under the C locale (ASCII)
+    the comparison still reads it."""
+    monkeypatch.setattr(corpus, "run_checks", _family_only)
+    entry = BY_ID["fanuc_m10ia"]
+    assert "Brandstötter" in entry.opw.read_text(encoding="utf-8")
+    urdf, _ = corpus._verify(entry.file, entry, FEW_N, 7)
+    c = corpus.compare_opw(entry, urdf, FEW_N, 7)
+    assert c.error == "" and c.agrees is True
+
+
+#: Lengths whose sum is exact in binary (1.5 m): a bound built from them has no rounding of its own.
+_EXACT_LENGTHS = dict(a1=0.125, a2=-0.0625, b=0.0, c1=0.5, c2=0.5, c3=0.25, c4=0.0625)
+#: A float64 sum of a few half units or right-angle departures (times the reach, plus the chains'
+#: rounding): each of its at most eight additions and products rounds by EPS/2 relative.
+_BOUND_ROUNDING_REL = 8 * np.finfo(np.float64).eps
+
+
+def test_offsets_that_are_not_decimal_numbers_add_nothing_to_an_opw_files_bounds():
+    """An expression, a typo with two points or two exponents, a name, exact numbers and no URDF
+    departure: the bounds are the two chains' float64 rounding alone, 4·CHAIN_REL (·reach)."""
+    from ref_impl import robots as rb
+    from ref_impl.tolerances import CHAIN_REL
+    params = rb.OpwParameters(**_EXACT_LENGTHS)
+    text = "opw_kinematics_joint_offsets: [1.5708/2, 1.57.08, 1.5e1e1, 1.5e-1-1, X1.5, -3]\n"
+    reach = 1e3 * sum(abs(v) for v in _EXACT_LENGTHS.values())
+    assert corpus._opw_bounds(params, text, 0.0) == (4 * CHAIN_REL * reach, 4 * CHAIN_REL)
+
+
+@pytest.mark.parametrize("written", ["2.5e-3, -1.5708e0, 0.5", "2.5E-3, -1.5708e+0, .5", "+2.5e-03, -1.5708E0, 0.5"])
+def test_offsets_written_with_an_exponent_count_their_last_digit_in_an_opw_files_bounds(written):
+    """'2.5e-3' is written to 10⁻⁴ (half a unit 5·10⁻⁵), '-1.5708e0' to 10⁻⁴, '0.5' to 10⁻¹, however the
+    exponent and the sign are spelled."""
+    from ref_impl import robots as rb
+    from ref_impl.tolerances import CHAIN_REL
+    params = rb.OpwParameters(**_EXACT_LENGTHS)
+    text = f"opw_kinematics_joint_offsets: [{written}, 0, 0, 0]\n"
+    reach = 1e3 * sum(abs(v) for v in _EXACT_LENGTHS.values())
+    h = 5e-5 + 5e-5 + 5e-2
+    position, rotation = corpus._opw_bounds(params, text, 0.0)
+    assert abs(rotation - (h + 4 * CHAIN_REL)) <= _BOUND_ROUNDING_REL * rotation
+    assert abs(position - (h + 4 * CHAIN_REL) * reach) <= _BOUND_ROUNDING_REL * position
+
+
+def test_the_right_angles_of_every_joint_add_up_within_one_unit_of_their_last_digit():
+    """Two fixed joints: MH12's tool0 (π truncated, −π/2 rounded) and one whose 0.1 is exactly one unit
+    of its last digit from 0 (still within) and whose 1.7 is 1.3 units from π/2 (not a right angle)."""
+    from crosscheck import urdf as ur
+    joints = ur.read_urdf('<robot name="r"><link name="a"/><link name="b"/><link name="c"/>'
+                          '<joint name="j" type="fixed"><parent link="a"/><child link="b"/>'
+                          '<origin rpy="3.1415926 -1.570796 0"/></joint>'
+                          '<joint name="k" type="fixed"><parent link="b"/><child link="c"/>'
+                          '<origin rpy="0.1 1.7 0"/></joint></robot>').joints
+    first = (np.pi - 3.1415926) + (np.pi / 2 - 1.570796)
+    assert corpus.right_angle_departure(joints[1:]) == 0.1
+    assert abs(corpus.right_angle_departure(joints) - (first + 0.1)) <= _BOUND_ROUNDING_REL * (first + 0.1)
+
+
+# -- the corpus report's cells, read from cheap rows ------------------------------------------------
+
+@pytest.fixture(scope="module")
+def cheap_rows():
+    """The M-10iA (in the family, its OPW file agreeing) and the Jaco 2 j2n6s300 (outside on four
+    conditions, its continuous joints noted), their checks left out (`_family_only`)."""
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(corpus, "run_checks", _family_only)
+        return tuple(corpus.verify_entry(BY_ID[i], n=FEW_N, seed=7) for i in ("fanuc_m10ia", "kinova_j2n6s300"))
+
+
+def _m10ia_checked(row: corpus.CorpusRow) -> corpus.CorpusRow:
+    """The M-10iA's row with five typed checks: three agree, loci not judged, ik failed; the
+    crosscheck and ik checks each leave a near-singular set or zero out."""
+    from crosscheck.failures import Failure
+    V = vf.Verdict
+    checks = (vf.Check("pose", V.AGREES, FEW_N, "pose agrees"),
+              vf.Check("crosscheck", V.AGREES, FEW_N, "libraries agree",
+                       figures={"not_judged_sets": {"elbow Θ'3*": "no sample within 1 mm of it"}}),
+              vf.Check("proofs", V.AGREES, 12, "claims hold"),
+              vf.checks.not_judged("loci", "no locus within the joint limits"),
+              vf.Check("ik", V.DISAGREES, 45, "a LIN failed", figures={"not_judged_zeros": {
+                  "shoulder Θ'3(2)**": "no LIN fits the limits"}}, failures=(Failure("LIN missed", "ik wrist"),)))
+    return dataclasses.replace(row, result=dataclasses.replace(row.result, checks=checks))
+
+
+def test_the_corpus_report_shows_each_robots_cells_what_was_not_judged_its_notes_and_sources(cheap_rows):
+    """Every cell a reader looks up: the verdict with every reason, the DH table (the package's OPW
+    yaml's a1, c2, |a2|, c1, c3, c4 in mm), signs, offsets, each check's verdict, — where there is
+    none; each check not judged and each set or zero left out, with its reason; the OPW file by its
+    path in the corpus; every note; each source with its licence file."""
+    from crosscheck.render.public_robots import render_public_robots, report
+    m10ia, kinova = _m10ia_checked(cheap_rows[0]), cheap_rows[1]
+    unread = corpus.CorpusRow(BY_ID["kuka_kr6r700sixx"], None, "kr6r700sixx.xacro:3: not well-formed")
+    rows = (m10ia, kinova, unread)
+    repos = tuple(r.entry.repository for r in rows)
+    result = corpus.PublicRobotsResult(corpus.CORPUS, rows, FEW_N, 7, repos)
+    text, verdict = render_public_robots(result)
+    assert verdict == ("3 robots: 1 in the family (0 every judged check agrees, 1 a check disagrees), 1 outside, "
+                       "1 unreadable; 2 of 3 family verdicts as expected; 0 of 1 OPW files disagree with their "
+                       "own URDF")
+    reasons = kinova.result.reasons
+    assert len(reasons) == 4
+    table = [x for x in text.splitlines() if x.startswith(("| fanuc_m10ia |", "| kinova_j2n6s300 |",
+                                                           "| kuka_kr6r700sixx |")) and "| `" not in x]
+    assert table == [
+        "| fanuc_m10ia | Fanuc M-10iA | ros-industrial/fanuc `fanuc_m10ia_support/urdf/m10ia.xacro` | "
+        "in the paper's family | 150, 600, 200, 450, 640, 100 | +1 -1 +1 -1 +1 -1 | 0 0 0 0 0 0 | "
+        "agrees | agrees | agrees | not judged | FAILED |",
+        "| kinova_j2n6s300 | Kinova Jaco 2 6-DOF non-spherical (j2n6s300) | Kinovarobotics/kinova-ros "
+        "`kinova_description/urdf/j2n6s300_standalone.xacro` | out: " + "; ".join(reasons) + " | — | — | — | "
+        "— | — | — | — | — |",
+        "| kuka_kr6r700sixx | KUKA KR 6 R700 sixx | ros-industrial/kuka_experimental "
+        "`kuka_kr6_support/urdf/kr6r700sixx.xacro` | unreadable (exit 2): kr6r700sixx.xacro:3: not well-formed | "
+        "— | — | — | — | — | — | — | — |"]
+    assert ("\n## Not judged\n\n"
+            "- fanuc_m10ia, loci: no locus within the joint limits\n"
+            "- fanuc_m10ia, crosscheck: near-singular set elbow Θ'3* not judged: no sample within 1 mm of it\n"
+            "- fanuc_m10ia, ik: shoulder Θ'3(2)** not judged: no LIN fits the limits\n\n## Findings") in text
+    opw = next(x for x in text.splitlines() if x.startswith("| fanuc_m10ia | `"))
+    assert opw.startswith(f"| fanuc_m10ia | `{_manifest_robot('fanuc_m10ia')['opw']}` | in the paper's family; ")
+    notes = "".join(f"- kinova_j2n6s300: {n}\n" for n in kinova.result.source.notes + kinova.result.chain.notes)
+    assert notes.count("\n") == 4
+    assert f"\n## Notes the tool made while reading the files\n\n{notes}\n## Sources\n\n" in text
+    lines = text.splitlines()
+    assert all(f"| {x.dir} | {x.repository} | `{x.commit}` | {x.licence} | `{x.licence_file}` |" in lines
+               for x in repos)
+    failed = text.split("## FAILED\n\n")[1].split("\n\n")[0].splitlines()
+    assert failed == ["- public_robots fanuc_m10ia: ik wrist: LIN missed",
+                      "- public_robots kuka_kr6r700sixx: the description could not be read "
+                      "(kr6r700sixx.xacro:3: not well-formed)"]
+    written = report(result, corpus.CORPUS)
+    assert (written.name, written.text, written.verdict) == ("public_robots.md", text, verdict)
+    assert written.failures == result.failures and len(written.failures) == 2
+
+
+def test_the_corpus_report_says_how_each_robot_was_verified_and_what_an_opw_row_means(cheap_rows):
+    """The paragraphs a reader starts from, as written, with the corpus's size, n and seed; every check
+    judged (none leaves a set or a zero out); an OPW file outside the family with all its reasons; no
+    notes: None.; the seed in the environment."""
+    from crosscheck.render import environment_block
+    from crosscheck.render.public_robots import CHECKS, TIMINGS, render_public_robots
+    m10ia, kinova = cheap_rows
+    judged = tuple(vf.Check(name, vf.Verdict.AGREES, FEW_N, f"{name} agrees") for name in CHECKS)
+    outside = dataclasses.replace(m10ia, result=dataclasses.replace(m10ia.result, checks=judged),
+                                  opw=dataclasses.replace(m10ia.opw, result=kinova.result))
+    unread = corpus.CorpusRow(BY_ID["kuka_kr6r700sixx"], None, "kr6r700sixx.xacro:3: not well-formed")
+    repos = (m10ia.entry.repository, unread.entry.repository)
+    result = corpus.PublicRobotsResult(corpus.CORPUS, (outside, unread), FEW_N, 7, repos)
+    text, verdict = render_public_robots(result)
+    assert (f"\n\nEvery robot of the corpus `tests/data/public_robots/` (2 models from 2 public repositories; "
+            "their kinematic files, copied verbatim with each repository's commit and licence, listed below) is "
+            "verified as a user would: `crosscheck verify FILE` (with `--tip` or `--package-path` where the "
+            f"manifest gives them), at n = {FEW_N} random configurations (verify's default is 2000), seed 7. "
+            "Each robot's expected verdict (in the family, or exactly which conditions fail) was read from the "
+            "file's geometry independently of this tool and is in the manifest; a verdict other than that one, "
+            "or a check that disagrees on a robot of the family, is a failure of the suite. A check the tool "
+            f"could not carry out is *not judged*, with its reason. Time per robot: {TIMINGS}.\n\n"
+            f"**{verdict}.**\n\n## FAILED\n\n- ") in text
+    assert ("\n## Every robot\n\nDH parameters of Fig. 2 in mm (l1, l2, l3, λ1, λ4, λ6); joint map "
+            "θ' = sign·q + offset [deg].\n\n| robot |") in text
+    assert ("\n## Findings about the public data: each OPW file against its own URDF\n\n"
+            "The package's `opw_parameters_*.yaml` verified on its own, and its OPW flange against the URDF's "
+            "tip at the same joint values (500 configurations within the URDF's limits): the largest position "
+            "[mm] and rotation-entry differences against bounds from the digits the files are written with. "
+            "A disagreement is a finding about the public data, not a failure of the suite.\n\n| robot |") in text
+    assert "\n## Not judged\n\nEvery check of every robot was judged.\n\n## Findings" in text
+    opw = next(x for x in text.splitlines() if x.startswith("| fanuc_m10ia | `"))
+    assert f"| out: {'; '.join(kinova.result.reasons)} | agrees |" in opw
+    assert "\n## Notes the tool made while reading the files\n\nNone.\n\n## Sources\n\n" in text
+    assert text.endswith("\n" + environment_block(7)) and "\n- seed 7\n" in text

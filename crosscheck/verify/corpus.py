@@ -219,6 +219,8 @@ def _verify(path: Path, entry: Entry, n: int, seed: int) -> tuple[VerifyResult |
 
 def _opw_bounds(params: rb.OpwParameters, text: str, urdf_departure_rad: float) -> tuple[float, float]:
     """(position [mm], rotation) bounds of an OPW file's flange against its URDF's (`OpwComparison`)."""
+    import re
+
     import yaml
     from ..urdf import written_half_unit
     from .load import OPW_LENGTHS
@@ -230,9 +232,10 @@ def _opw_bounds(params: rb.OpwParameters, text: str, urdf_departure_rad: float) 
             return next((o for v in doc.values() if (o := offsets(v)) is not None), None)
         return None
 
+    # a decimal number as YAML writes one: 1.5708, -1.57e0, 1.5708E+0, .5 (not 1.5708/2 nor pi/2)
+    decimal = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
     raw = offsets(yaml.load(text, Loader=yaml.BaseLoader)) or []            # BaseLoader: every scalar a str
-    h = sum(written_half_unit(x) for x in raw if isinstance(x, str) and x.strip().lstrip("+-").replace(".", "", 1)
-            .replace("e", "", 1).replace("-", "", 1).isdigit())
+    h = sum(written_half_unit(x) for x in raw if isinstance(x, str) and decimal.fullmatch(x.strip()))
     h += urdf_departure_rad
     reach = 1e3 * sum(abs(getattr(params, k)) for k in OPW_LENGTHS)
     return h * reach + 4 * CHAIN_REL * reach, h + 4 * CHAIN_REL
