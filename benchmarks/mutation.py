@@ -635,6 +635,163 @@ VERDICTS: dict[str, str] = {
         'equivalent: a moving joint reaching this line has its bound (a revolute joint without both is refused before, a continuous one without both returns CONTINUOUS_RANGE_RAD above)',
     'crosscheck.verify.chain.x_snap_right_angles: snap = (j.rpy_half_unit >= 0) & (np.abs(change) <= j.rpy_half_unit) & (change != 0)':
         'equivalent: where the half unit is 0 (an angle not written), |change| ≤ 0 leaves only change = 0, which change != 0 excludes',
+    # crosscheck.compare.samples
+    'crosscheck.compare.samples.x_n_random_default: text = os.environ.get("CROSSCHECK_N", )':
+        'equivalent: os.environ.get returns the variable\'s text whenever it is set; unset, None (the default default) and "" both take the `if not text` branch to DEFAULT_N_RANDOM',
+    'crosscheck.compare.samples.x_n_random_default: text = os.environ.get("CROSSCHECK_N", None)':
+        'equivalent: os.environ.get returns the variable\'s text whenever it is set; unset, None and "" both take the `if not text` branch to DEFAULT_N_RANDOM',
+    # crosscheck.ik.scenarios
+    'crosscheck.ik.scenarios.x_via_point_joint_distances: if not np.isnan(theta[1]):':
+        'equivalent in practice: ik.solve_trajectory (numpy and numba backends) marks an unsolved via-point by a whole row of NaN and a solved one by six finite values, so theta[0] and theta[1] are NaN together on every TrajectoryResult; only a hand-made trajectory with a partly NaN row could tell them apart',
+    'crosscheck.ik.scenarios.x_via_point_joint_distances: truth = np.asarray(nearest(robot, theta, T), )':
+        "equivalent: as dtype=None: any numeric return of `nearest` is promoted to float64 by θ' − truth, so the distances are the same",
+    'crosscheck.ik.scenarios.x_via_point_joint_distances: truth = np.asarray(nearest(robot, theta, T), dtype=None)':
+        "equivalent: for every numeric return of `nearest` (list of floats, float32/int/bool array) θ' − truth is promoted to float64 by the subtraction with the float64 θ', so max|θ' − truth| is the same; only a non-numeric return (e.g. strings, which float64 would parse) differs",
+    # crosscheck.libraries.opw
+    'crosscheck.libraries.opw.x_nearest_continuation: dist = np.where(branches.exists, np.max(np.abs(np.nan_to_num(diff, )), axis=-1), np.inf)':
+        "equivalent: NaN entries of diff come only from branches with a NaN (exists False), whose distance np.where replaces by inf anyway; an existing branch's diff is finite, which nan_to_num leaves as it is",
+    'crosscheck.libraries.opw.x_nearest_continuation: found = np.isfinite(np.take_along_axis(dist, slot[..., None], )[..., 0])':
+        "equivalent: numpy 2.4's take_along_axis defaults to axis=-1 (signature (arr, indices, axis=-1))",
+    'crosscheck.libraries.opw.xǁSolverǁforward: flat = np.ascontiguousarray(theta.reshape(-2, 6))':
+        "equivalent: numpy 2.4's reshape takes any negative size as the one unknown dimension: reshape(-2, 6) is reshape(-1, 6) ((3, 6) from 18 entries, checked)",
+    # crosscheck.libraries.pinocchio
+    'crosscheck.libraries.pinocchio.x_clik: J = pin.computeFrameJacobian(m.model, m.data, q, m.frame_id, )':
+        'equivalent: the 4-argument overload of computeFrameJacobian is the LOCAL frame Jacobian (pinocchio 4.1; measured bit-identical on the URDF model)',
+    'crosscheck.libraries.pinocchio.x_clik: if np.linalg.norm(err) <= eps:':
+        'equivalent in practice: differs only where ‖log6‖ is bit-for-bit equal to eps',
+    'crosscheck.libraries.pinocchio.x_path_ik: np.array([o[2] for o in out], ))':
+        'equivalent: an array of Python ints is int64 by default (numpy 2.4, every platform)',
+    'crosscheck.libraries.pinocchio.x_path_ik: np.array([o[2] for o in out], dtype=None))':
+        'equivalent: an array of Python ints is int64 by default (numpy 2.4, every platform)',
+    # crosscheck.libraries.pytorch_kinematics
+    'crosscheck.libraries.pytorch_kinematics.x__fk_tensor: return c.chain.forward_kinematics_tensor(th, analytical_grad=None)[c.end_index]':
+        "equivalent: forward_kinematics_tensor takes the analytical backward only `if th.requires_grad and analytical_grad`; None is falsy like False, so torch's own autograd runs either way",
+    'crosscheck.libraries.pytorch_kinematics.x__tensor: return torch.as_tensor(np.atleast_2d(np.asarray(q, dtype=np.float64)), )':
+        "equivalent: the array handed to torch.as_tensor is already float64 (np.asarray(q, dtype=np.float64)); without dtype torch keeps the array's dtype, which is DTYPE",
+    'crosscheck.libraries.pytorch_kinematics.x__tensor: return torch.as_tensor(np.atleast_2d(np.asarray(q, dtype=np.float64)), dtype=None)':
+        "equivalent: the array handed to torch.as_tensor is already float64 (np.asarray(q, dtype=np.float64)); dtype=None keeps the array's dtype, which is DTYPE",
+    'crosscheck.libraries.pytorch_kinematics.x__transform: return pk.Transform3d(matrix=torch.tensor(pose_to_metres(T_mm), ).unsqueeze(0), dtype=DTYPE)':
+        'equivalent: pose_to_metres returns a float64 ndarray (placements and tips are float64 arrays), and torch.tensor of a float64 ndarray without dtype is float64',
+    'crosscheck.libraries.pytorch_kinematics.x__transform: return pk.Transform3d(matrix=torch.tensor(pose_to_metres(T_mm), dtype=DTYPE).unsqueeze(0), )':
+        "equivalent: Transform3d(matrix=M) uses dtype only to build an identity (matrix None) or to convert pos/rot, neither given here; its dtype is M's (self.dtype = self._matrix.dtype), float64",
+    'crosscheck.libraries.pytorch_kinematics.x__transform: return pk.Transform3d(matrix=torch.tensor(pose_to_metres(T_mm), dtype=DTYPE).unsqueeze(0), dtype=None)':
+        "equivalent: Transform3d(matrix=M, dtype=...) uses dtype only to build an identity (matrix None) or to convert pos/rot, neither given here; its dtype is M's (self.dtype = self._matrix.dtype), float64",
+    'crosscheck.libraries.pytorch_kinematics.x__transform: return pk.Transform3d(matrix=torch.tensor(pose_to_metres(T_mm), dtype=None).unsqueeze(0), dtype=DTYPE)':
+        'equivalent: pose_to_metres returns a float64 ndarray (placements and tips are float64 arrays), and torch.tensor of a float64 ndarray is float64 with dtype=None',
+    'crosscheck.libraries.pytorch_kinematics.x_chain_exact: return chain_from_placements(np.array(placements), np.tile([0.0, 0.0, 1.0], (7, 1)), fixed[6])':
+        'equivalent: chain_from_placements zips the axes with the 6 placements, so a 7th axis is never read',
+    'crosscheck.libraries.pytorch_kinematics.x_chain_exact: return chain_from_placements(np.array(placements), np.tile([0.0, 0.0, 2.0], (6, 1)), fixed[6])':
+        'equivalent: pk.Joint normalises its axis (frame.py: self.axis / self.axis.norm()), and (0, 0, 2)/2 is (0, 0, 1) exactly',
+    'crosscheck.libraries.pytorch_kinematics.x_chain_from_placements: joint=pk.Joint("tip", offset=_transform(tip), dtype=DTYPE))':
+        "equivalent: pk.Joint's joint_type defaults to 'fixed'",
+    'crosscheck.libraries.pytorch_kinematics.x_chain_from_placements: joint=pk.Joint("tip", offset=_transform(tip), joint_type="fixed", ))':
+        "equivalent: a fixed joint's axis (float32 by pk.Joint's default dtype) is read only by Frame.get_transform, which pytorch-kinematics 0.10 never calls; Chain.axes and SerialChain._serial_dof_axes take the axes of moving joints only, and the tip's offset is the float64 _transform(tip)",
+    'crosscheck.libraries.pytorch_kinematics.x_chain_from_placements: joint=pk.Joint("tip", offset=_transform(tip), joint_type="fixed", dtype=None))':
+        "equivalent: a fixed joint's axis (here float32 instead of float64) is read only by Frame.get_transform, which pytorch-kinematics 0.10 never calls; Chain.axes and SerialChain._serial_dof_axes take the axes of moving joints only, and the tip's offset is the float64 _transform(tip)",
+    'crosscheck.libraries.pytorch_kinematics.x_chain_from_placements: root = pk.Frame(f"{end_link}/root", link=pk.Link(f"{end_link}/root"), )':
+        "equivalent: the root's joint is replaced by SerialChain.__init__ (frames[0].joint = Joint()), and pk.Frame without joint makes that same default Joint() for the inner Chain: fixed, no offset, its axis never read",
+    'crosscheck.libraries.pytorch_kinematics.x_chain_from_placements: root = pk.Frame(f"{end_link}/root", link=pk.Link(f"{end_link}/root"), joint=None)':
+        "equivalent: the root's joint is replaced by SerialChain.__init__ (frames[0].joint = Joint()), and pk.Frame(joint=None) makes that same default Joint() for the inner Chain: fixed, no offset, its axis never read",
+    'crosscheck.libraries.pytorch_kinematics.x_chain_from_placements: root = pk.Frame(f"{end_link}/root", link=pk.Link(f"{end_link}/root"), joint=pk.Joint(dtype=None))':
+        "equivalent: the root's joint is replaced by SerialChain.__init__ (frames[0].joint = Joint()); in the inner Chain it is fixed with no offset, so its (float32) axis is never read",
+    'crosscheck.libraries.pytorch_kinematics.x_chain_from_urdf: chain = pk.build_serial_chain_from_urdf(urdf_text.encode("UTF-8"), end_link)   # lxml wants bytes':
+        'equivalent: codec names are looked up case-insensitively: "UTF-8" is the codec "utf-8", the same bytes',
+    'crosscheck.libraries.pytorch_kinematics.x_chain_from_urdf: with contextlib.redirect_stdout(None), contextlib.redirect_stderr(notes):':
+        "equivalent: the library's URDF parser writes its notes only to stderr (xml_reflection.core.on_error_stderr; no print or sys.stdout anywhere in pytorch_kinematics/urdf.py or urdf_parser_py), so the stdout redirect captures nothing either way and parser_notes is the same",
+    'crosscheck.libraries.pytorch_kinematics.x_jacobian_autodiff: W = Rt @ T[:, :3, :4]':
+        "equivalent in practice: W gets a fourth column Rt @ p that no entry read (W[:, i, j], i, j < 3) uses and no gradient reaches; the entries read are the same 3-term dot products of Rt's rows with R's columns",
+    'crosscheck.libraries.pytorch_kinematics.x_jacobian_autodiff: return torch.cat([v, w], dim=+1).sum(dim=0)                           # (6,)':
+        'equivalent: v and w are both (N, 3): dim +1 and dim -1 are the same (last) dimension',
+    'crosscheck.libraries.pytorch_kinematics.x_jacobian_autodiff: v = (Rt @ T[:, :3, 3:5])[..., 0]':
+        'equivalent: T is (N, 4, 4), so T[:, :3, 3:5] is T[:, :3, 3:4] (a slice stops at the end of the axis)',
+    'crosscheck.libraries.pytorch_kinematics.x_jacobian_autodiff: w = 0.5 * torch.stack([W[:, 2, 1] - W[:, 1, 2], W[:, 0, 2] - W[:, 2, 0], W[:, 1, 0] - W[:, 0, 1]], +1)':
+        'equivalent: torch.stack of three (N,) tensors: dim +1 and dim -1 are the same (last) dimension of the (N, 3) result',
+    'crosscheck.libraries.pytorch_kinematics.x_path_ik: q = sol.solutions[:, 0, :].numpy().astype(None)':
+        'equivalent: astype(None) is astype(float64), and the solutions are float64 already',
+    'crosscheck.libraries.pytorch_kinematics.x_path_ik: q0 = torch.as_tensor(theta, )':
+        "equivalent: theta comes float64 from path_inputs, and as_tensor keeps the array's dtype",
+    'crosscheck.libraries.pytorch_kinematics.x_path_ik: q0 = torch.as_tensor(theta, dtype=None)':
+        "equivalent: theta comes float64 from path_inputs, and as_tensor keeps the array's dtype",
+    'crosscheck.libraries.pytorch_kinematics.x_path_ik: return PathIKStep(q, ok, np.full(len(theta), int(sol.iterations), ))':
+        'equivalent: np.full with a Python int fill is int64 by default (numpy 2.4, every platform)',
+    'crosscheck.libraries.pytorch_kinematics.x_path_ik: return PathIKStep(q, ok, np.full(len(theta), int(sol.iterations), dtype=None))':
+        'equivalent: np.full with a Python int fill is int64 by default (numpy 2.4, every platform)',
+    'crosscheck.libraries.pytorch_kinematics.x_path_ik: sol = solver.solve(pk.Transform3d(matrix=torch.as_tensor(M, ), dtype=DTYPE))':
+        'equivalent: M is a float64 array (pose_to_metres), and as_tensor keeps its dtype',
+    'crosscheck.libraries.pytorch_kinematics.x_path_ik: sol = solver.solve(pk.Transform3d(matrix=torch.as_tensor(M, dtype=DTYPE), ))':
+        'equivalent: Transform3d given a matrix keeps the matrix and its dtype (self.dtype = self._matrix.dtype); the float32 default is read only without a matrix or for pos/rot',
+    'crosscheck.libraries.pytorch_kinematics.x_path_ik: sol = solver.solve(pk.Transform3d(matrix=torch.as_tensor(M, dtype=DTYPE), dtype=None))':
+        'equivalent: Transform3d given a matrix keeps the matrix and its dtype (self.dtype = self._matrix.dtype); its dtype argument is read only without a matrix or for pos/rot',
+    'crosscheck.libraries.pytorch_kinematics.x_path_ik: sol = solver.solve(pk.Transform3d(matrix=torch.as_tensor(M, dtype=None), dtype=DTYPE))':
+        'equivalent: M is a float64 array (pose_to_metres), and as_tensor keeps its dtype',
+    'crosscheck.libraries.pytorch_kinematics.x_path_ik: solver.initial_config = q0.reshape(len(theta), 6).clone()':
+        'equivalent: PseudoInverseIK.solve reshapes an initial_config of M·num_retries·DOF elements to (-1, DOF), so (m, 6) and (m, 1, 6) give the same start',
+    'crosscheck.libraries.pytorch_kinematics.xǁPytorchKinematicsǁchain_providers: chains = [parsed, chain_from_placements(chain.placements, chain.axes, chain.tip, )]':
+        "equivalent: the exact chain's end link is then named END_FRAME instead of the file's tip; chain_from_placements makes up every name from end_link alone (no collision is possible), and the chain is held only in the providers' closures, whose FK and Jacobians are identical: Provider exposes library, path, fk, jacobian and bounds, no name of the chain",
+    # crosscheck.libraries.rtb
+    'crosscheck.libraries.rtb.x_jacob0: J = np.stack([fn(qk) for qk in flat]) if len(flat) else np.zeros((0, 6, 7))':
+        'equivalent: with no configuration the array is empty, and an empty array reshapes to (0, 6, 6) whatever its other axes',
+    'crosscheck.libraries.rtb.x_jacob0: J = np.stack([fn(qk) for qk in flat]) if len(flat) else np.zeros((0, 7, 6))':
+        'equivalent: with no configuration the array is empty, and an empty array reshapes to (0, 6, 6) whatever its other axes',
+    'crosscheck.libraries.rtb.x_manipulability: w = np.atleast_1d(np.asarray(m.robot.manipulability(flat, axes="all"), dtype=np.float64))':
+        'equivalent: "yoshikawa" is the default method of Robot.manipulability (roboticstoolbox 1.5.0)',
+    'crosscheck.libraries.rtb.x_manipulability: w = np.atleast_1d(np.asarray(m.robot.manipulability(flat, method="YOSHIKAWA", axes="all"), dtype=np.float64))':
+        'equivalent: the toolbox picks the method by method.lower().startswith("yoshi")',
+    'crosscheck.libraries.rtb.x_manipulability: w = np.atleast_1d(np.asarray(m.robot.manipulability(flat, method="yoshikawa", ), dtype=np.float64))':
+        'equivalent: "all" is the default axes of Robot.manipulability (roboticstoolbox 1.5.0)',
+    'crosscheck.libraries.rtb.x_manipulability: w = np.atleast_1d(np.asarray(m.robot.manipulability(flat, method="yoshikawa", axes="all"), ))':
+        'equivalent: the toolbox fills w = np.zeros(n), float64, so asarray keeps float64',
+    'crosscheck.libraries.rtb.x_manipulability: w = np.atleast_1d(np.asarray(m.robot.manipulability(flat, method="yoshikawa", axes="all"), dtype=None))':
+        'equivalent: the toolbox fills w = np.zeros(n), float64, so asarray keeps float64',
+    'crosscheck.libraries.rtb.x_path_ik: q.append(np.asarray(sol.q, ))':
+        'equivalent: sol.q is the float64 q of the search (q0 float64 from path_inputs, or a random float64 restart)',
+    'crosscheck.libraries.rtb.x_path_ik: q.append(np.asarray(sol.q, dtype=None))':
+        'equivalent: sol.q is the float64 q of the search (q0 float64 from path_inputs, or a random float64 restart)',
+    'crosscheck.libraries.rtb.x_path_ik: return PathIKStep(np.array(q), np.array(ok), np.array(it, ))':
+        'equivalent: an array of Python ints is int64 by default (numpy 2.4, every platform)',
+    'crosscheck.libraries.rtb.x_path_ik: return PathIKStep(np.array(q), np.array(ok), np.array(it, dtype=None))':
+        'equivalent: an array of Python ints is int64 by default (numpy 2.4, every platform)',
+    # crosscheck.report
+    'crosscheck.report.x_refresh_readme: readme.write_text(new, encoding="UTF-8")':
+        'equivalent: codec names are looked up case-insensitively: "UTF-8" is the codec "utf-8"',
+    'crosscheck.report.x_refresh_readme: start, end = text.index(README_BEGIN) + len(README_BEGIN), text.rindex(README_END)':
+        'survives: index and rindex differ only for a README holding the end marker (with its ``` fence) twice; a killing test would need a README with two example blocks, a layout README.md does not have and refresh_readme does not define (it refreshes "the" example)',
+    'crosscheck.report.x_refresh_readme: start, end = text.rindex(README_BEGIN) + len(README_BEGIN), text.index(README_END)':
+        'survives: index and rindex differ only for a README holding the begin marker (with its ``` fence) twice; a killing test would need a README with two example blocks, a layout README.md does not have and refresh_readme does not define (it refreshes "the" example)',
+    'crosscheck.report.x_refresh_readme: text = readme.read_text(encoding="UTF-8")':
+        'equivalent: codec names are looked up case-insensitively: "UTF-8" is the codec "utf-8"',
+    'crosscheck.report.x_write_index: (out_dir / "README.md").write_text(index, encoding="UTF-8")':
+        'equivalent: codec names are looked up case-insensitively: "UTF-8" is the codec "utf-8"',
+    'crosscheck.report.x_write_verdicts: (out_dir / VERDICTS_FILE).write_text(verdicts.dumps(layer), encoding="UTF-8")':
+        'equivalent: codec names are looked up case-insensitively: "UTF-8" is the codec "utf-8"',
+    # crosscheck.urdf
+    'crosscheck.urdf.xǁSerialChainǁlink_matrices: following = np.concatenate([self.placements[1:], self.tip[None]], )':
+        "equivalent: axis=0 is np.concatenate's default",
+    'crosscheck.urdf.xǁSerialChainǁlink_matrices: q = np.asarray(q, )':
+        "survives: as dtype=None: the same matrices for every numeric q (axis_angle_matrix converts θ to float64); only str/bool/complex q differ, which the original accepts and the mutant refuses (TypeError from ref_impl's gate); a killing test would pin the laxer behaviour",
+    'crosscheck.urdf.xǁSerialChainǁlink_matrices: q = np.asarray(q, dtype=None)':
+        "survives: for every numeric q (int, float32, float64, nested lists) ri.axis_angle_matrix converts θ to float64 itself, so the matrices are the same; the two differ only for non-numeric q (str, bool, complex), which the original converts ('0.5' → 0.5, True → 1.0, the imaginary part dropped with a ComplexWarning) and the mutant leaves to axis_angle_matrix's gate, which refuses them with TypeError. A killing test would have to require that a chain accepts strings or booleans as joint values, the laxer behaviour (reported as a finding: the original bypasses ref_impl's entry gate)",
+    # crosscheck.verdicts
+    'crosscheck.verdicts.x_dumps: return json.dumps(verdicts, ensure_ascii=None, indent=1, sort_keys=True) + "\\n"':
+        'equivalent: json.dumps only tests ensure_ascii for truth (C encoder and Python encoder alike): None, like False, writes non-ASCII characters as they are',
+    # crosscheck.verify.corpus
+    'crosscheck.verify.corpus.x_compare_opw: chain = ur.serial_chain(model.path(info.base, info.tip), )':
+        'equivalent: as the tip None above: the tip (default "") only names the link in an error that the accepted path cannot raise; the chain is the same',
+    'crosscheck.verify.corpus.x_compare_opw: chain = ur.serial_chain(model.path(info.base, info.tip), None)':
+        'equivalent: serial_chain uses its tip only in the ValueError "no moving joint between the root and {tip!r}"; compare_opw builds the chain from the path base → tip that classify_source already accepted (urdf_geometry refuses a chain without a moving joint with a VerifyInputError, so no VerifyResult exists for it), and the chain returned does not depend on the tip',
+    'crosscheck.verify.corpus.x_compare_opw: return OpwComparison(result, "", dp, dr, *_opw_bounds(params, entry.opw.read_text(encoding="UTF-8"), departure), dh)':
+        'equivalent: codec names are looked up case-insensitively: "UTF-8" is the codec "utf-8"',
+    'crosscheck.verify.corpus.x_right_angle_departure: near = (j.rpy_half_unit >= 0) & (np.abs(change) <= 2 * j.rpy_half_unit)':
+        'equivalent: a half unit is never negative, and where it is 0 (an angle written exactly, or absent) the second factor admits only change == 0, which adds 0 to the total',
+    # crosscheck.verify.output
+    'crosscheck.verify.output.x__earlier_report: obj = json.loads(report.read_text(encoding="UTF-8"))':
+        'equivalent: codec names are looked up case-insensitively: "UTF-8" is the codec "utf-8"',
+    'crosscheck.verify.output.x__file_mode: mask = os.umask(19)':
+        "equivalent: the umask set here is a probe, put back at once to the value the call returns (the process's own); 0o023 instead of 0o022 could only be seen by a file another thread creates between the two os.umask calls",
+    'crosscheck.verify.output.x__write: with os.fdopen(fd, "w", encoding="UTF-8") as f:':
+        'equivalent: codec names are looked up case-insensitively: "UTF-8" is the codec "utf-8"',
+    'crosscheck.verify.output.x_write_report: _write(out, REPORT_JSON, json.dumps(result.to_json(), indent=1, ensure_ascii=None) + "\\n")':
+        'equivalent: ensure_ascii=None is falsy like False: JSONEncoder keeps non-ASCII characters as they are (with indent=1 the C encoder is not used, and the Python one only tests the truth of ensure_ascii)',
 }
 
 STATUS_DETECTED = {"killed", "timeout", "caught by type check"}
