@@ -1222,8 +1222,10 @@ def stage_tests(config: dict, stage: Stage) -> list[str]:
     return list(dict.fromkeys(t for t in files if (ROOT / t).exists()))
 
 
-#: How long a stopped mutmut may take to stop its workers and save its results before it is killed [s].
-STOP_GRACE_S = 180
+#: How long a stopped mutmut may take to stop its workers and save its results before it is killed [s]:
+#: mutmut 3.8.1 goes on after SIGINT while its workers run (measured: more than 5 min), and it saves each
+#: result as it comes, so waiting longer only runs mutants whose results the kill then loses.
+STOP_GRACE_S = 30
 
 
 #: How often the run looks for the orphans of its mutants [s] (`reap_orphans`).
