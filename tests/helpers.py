@@ -227,3 +227,12 @@ def far_pose() -> np.ndarray:
     far[:3, 3] = [3000.0, 0.0, 500.0]
     return far[None]
 
+
+def crosscheck_record(ok: bool, robot: str = "irb1400", sample_set: str = "random"):
+    """A record of Pinocchio's DH path on `robot`'s `sample_set` whose Jacobian is (ok) or is not within
+    its tolerance (crosscheck.compare.engine.Record), for the layers that read records."""
+    from crosscheck.compare import engine
+    return engine.Record(robot, "pinocchio", "dh", sample_set, 10, 1e-13, 1e-16, True,
+                         lin_max_mm=1e-13 if ok else 1e-6, lin_p99_mm=1e-13, ang_max=1e-16, ang_p99=1e-16,
+                         rel_fro_max=1e-16, det_lu_ratio_max=0.01, det_sv_ratio_max=0.01, lin_atol_mm=1e-11,
+                         ang_atol=1e-14, jacobian_compared=True)

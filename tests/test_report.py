@@ -23,13 +23,7 @@ from crosscheck.render import (ENVIRONMENT_HEADING, Report, crosscheck as render
                                 robots as render_robots)
 from crosscheck.__main__ import main
 
-
-def _record(ok: bool, sample_set: str = "random") -> compare.Record:
-    """A record of a provider whose Jacobian is (ok) or is not within its tolerance."""
-    return compare.Record("irb1400", "pinocchio", "dh", sample_set, 10, 1e-13, 1e-16, True,
-                          lin_max_mm=1e-13 if ok else 1e-6, lin_p99_mm=1e-13, ang_max=1e-16, ang_p99=1e-16,
-                          rel_fro_max=1e-16, det_lu_ratio_max=0.01, det_sv_ratio_max=0.01, lin_atol_mm=1e-11,
-                          ang_atol=1e-14, jacobian_compared=True)
+from helpers import crosscheck_record
 
 
 def _result(*records) -> compare.CrosscheckResult:
@@ -37,12 +31,12 @@ def _result(*records) -> compare.CrosscheckResult:
 
 
 def test_a_record_fails_only_on_what_it_compared():
-    assert _record(True).ok and _record(True).failures == ()
-    assert [f.what for f in _record(False).failures] == ["jacobian"]
-    fk_only = dataclasses.replace(_record(True), jacobian_compared=False)
+    assert crosscheck_record(True).ok and crosscheck_record(True).failures == ()
+    assert [f.what for f in crosscheck_record(False).failures] == ["jacobian"]
+    fk_only = dataclasses.replace(crosscheck_record(True), jacobian_compared=False)
     assert [name for name, _ in fk_only.checks()] == ["fk"]
     with pytest.raises(ValueError, match="at least one sample"):
-        dataclasses.replace(_record(True), n=0)
+        dataclasses.replace(crosscheck_record(True), n=0)
 
 
 def test_a_crosscheck_result_of_nothing_is_an_error():
@@ -51,11 +45,11 @@ def test_a_crosscheck_result_of_nothing_is_an_error():
 
 
 def test_crosscheck_report_marks_an_injected_failure():
-    bad = suite.CrosscheckReport((_result(_record(True), _record(False)),), ())
+    bad = suite.CrosscheckReport((_result(crosscheck_record(True), crosscheck_record(False)),), ())
     assert tuple(map(str, bad.failures)) == ("crosscheck irb1400/pinocchio/dh/random: jacobian",)
     # the render needs one float32 and one float64 record for its prose
-    f32 = dataclasses.replace(_record(True), library="pytorch_kinematics", path="urdf/autodiff", float32_origins=True)
-    text, verdict = render_crosscheck.render_crosscheck(suite.CrosscheckReport((_result(_record(False), f32),), ()), "x.png")
+    f32 = dataclasses.replace(crosscheck_record(True), library="pytorch_kinematics", path="urdf/autodiff", float32_origins=True)
+    text, verdict = render_crosscheck.render_crosscheck(suite.CrosscheckReport((_result(crosscheck_record(False), f32),), ()), "x.png")
     assert "DISAGREES: jacobian" in text and verdict == "1 of 2 comparisons agree within their tolerances"
 
 
@@ -83,7 +77,7 @@ def test_accuracy_report_marks_a_row_outside_the_bound():
 
 def test_robots_report_marks_a_vendor_chain_outside_its_bound():
     robot = ri.robots.catalogue()["abb_irb2400"]
-    row = suite.RobotRow(robot, ri.locus_reachability(robot), _result(_record(True)), 1.0, 1.0, False)
+    row = suite.RobotRow(robot, ri.locus_reachability(robot), _result(crosscheck_record(True)), 1.0, 1.0, False)
     assert row.failures and "vendor chain" in str(row.failures[0])
     text, verdict = render_robots.render_robots(suite.RobotsReport((row,)), {robot.name: "x.png"})
     assert "DISAGREES" in text and "DISAGREES for some" in verdict

@@ -13,6 +13,8 @@ import pytest
 import ref_impl as ri
 from crosscheck import report, verdicts
 
+from helpers import crosscheck_record
+
 #: The reports cheap enough to build here (the others are checked on the session's run, tests/test_report.py).
 CHEAP = ("paper_reproduction", "accuracy", "singularities")
 WORDS = {verdicts.HOLDS, verdicts.FAILS, verdicts.AGREES, verdicts.DISAGREES, verdicts.NOT_JUDGED, verdicts.SOLVED,
@@ -74,15 +76,6 @@ def test_the_file_has_one_claim_per_line_in_order():
 
 # -- the reports only a full build reaches, from small typed results ------------------------------
 
-def _record(ok: bool, robot: str = "irb1400", sample_set: str = "random"):
-    """A record of Pinocchio's DH path whose Jacobian is (ok) or is not within its tolerance."""
-    from crosscheck.compare import engine
-    return engine.Record(robot, "pinocchio", "dh", sample_set, 10, 1e-13, 1e-16, True,
-                         lin_max_mm=1e-13 if ok else 1e-6, lin_p99_mm=1e-13, ang_max=1e-16, ang_p99=1e-16,
-                         rel_fro_max=1e-16, det_lu_ratio_max=0.01, det_sv_ratio_max=0.01, lin_atol_mm=1e-11,
-                         ang_atol=1e-14, jacobian_compared=True)
-
-
 def _truth(*failures):
     """The analytic truth of the cross-check as its verdict reads it: only whether it failed."""
     from types import SimpleNamespace
@@ -92,9 +85,9 @@ def _truth(*failures):
 def test_a_crosscheck_claim_is_each_comparison_of_the_family_and_the_arms_and_a_set_not_built_is_not_judged():
     from crosscheck.compare import engine, samples, suite
     from crosscheck.failures import Failure
-    family = engine.CrosscheckResult("irb1400", 1, 10, (_record(True), _record(False, sample_set="wrist")),
+    family = engine.CrosscheckResult("irb1400", 1, 10, (crosscheck_record(True), crosscheck_record(False, sample_set="wrist")),
                                      (samples.Unbuilt("shoulder", "no configuration within the limits"),))
-    arm = engine.CrosscheckResult("ur5", 1, 10, (_record(True, robot="ur5"),))
+    arm = engine.CrosscheckResult("ur5", 1, 10, (crosscheck_record(True, robot="ur5"),))
     result = suite.CrosscheckReport((family,), (arm,), _truth())
     assert verdicts.crosscheck(result) == {
         "irb1400 irb1400/pinocchio/dh/random": verdicts.AGREES,
@@ -144,7 +137,7 @@ def test_without_the_analytic_solver_the_truth_is_not_judged_and_no_budget_is_cl
     from types import SimpleNamespace
     from crosscheck.compare import engine, suite
     from crosscheck.ik import scenarios
-    family = engine.CrosscheckResult("irb1400", 1, 10, (_record(True),))
+    family = engine.CrosscheckResult("irb1400", 1, 10, (crosscheck_record(True),))
     v = verdicts.of("crosscheck", suite.CrosscheckReport((family,), (), None))
     assert v == {"irb1400 irb1400/pinocchio/dh/random": verdicts.AGREES, "analytic truth": verdicts.NOT_JUDGED,
                  "failures of the suite": "0"}
@@ -158,9 +151,9 @@ def test_a_catalogue_robot_s_claims_are_its_loci_its_crosscheck_and_its_vendor_c
     robot = ri.robots.catalogue()["abb_irb2400"]
     reach = ri.locus_reachability(robot)
     assert [bool(reach[k]["reachable"]) for k in ("wrist", "elbow", "shoulder")] == [True, False, True]
-    agreeing = suite.RobotRow(robot, reach, engine.CrosscheckResult(robot.name, 1, 10, (_record(True, robot.name),)),
+    agreeing = suite.RobotRow(robot, reach, engine.CrosscheckResult(robot.name, 1, 10, (crosscheck_record(True, robot.name),)),
                               0.0, 0.0, True)
-    refuted = suite.RobotRow(robot, reach, engine.CrosscheckResult(robot.name, 1, 10, (_record(False, robot.name),)),
+    refuted = suite.RobotRow(robot, reach, engine.CrosscheckResult(robot.name, 1, 10, (crosscheck_record(False, robot.name),)),
                              1.0, 1.0, False)
     assert verdicts.robots(suite.RobotsReport((agreeing,))) == {
         "abb_irb2400 wrist": verdicts.REACHABLE, "abb_irb2400 elbow": verdicts.UNREACHABLE,
