@@ -893,8 +893,7 @@ class Summary:
     stopped_stages: list[str] = field(default_factory=list)
     #: per stage: the commit whose tree it copied ("+changes": with uncommitted changes), its mutmut time [s]
     commits: dict[str, str] = field(default_factory=dict)
-    #: per stage: the earlier commits with the same mutated files whose results of the mutants it did
-    #: not run again it keeps (--recheck)
+    #: per stage: the earlier commits whose results of the mutants it did not run again it keeps (--recheck)
     same_as: dict[str, list[str]] = field(default_factory=dict)
     seconds: dict[str, float] = field(default_factory=dict)
     seconds_hand: float = 0.0
@@ -969,7 +968,7 @@ def stage_record(work: Path, stage_dir: Path) -> tuple[float, bool, str]:
 
 
 def same_mutants_as(stage_dir: Path) -> tuple[str, ...]:
-    """The earlier commits whose results of the same mutated files a stage's copy keeps (its tree.json)."""
+    """The earlier commits whose results a stage's copy keeps (its tree.json; `StageRecord.same_mutants_as`)."""
     tree = stage_dir / "tree.json"
     return tuple(json.loads(tree.read_text(encoding="utf-8")).get("same_mutants_as", [])) if tree.exists() else ()
 
@@ -1001,8 +1000,8 @@ class StageRecord:
     tests: list[str]
     status: dict[str, str]
     diffs: dict[str, str]
-    #: earlier commits whose trees hold the same mutated files, byte for byte: the mutants a --recheck
-    #: did not run again keep the status those trees' tests gave them
+    #: earlier commits whose results it keeps: the mutants a --recheck did not run again (their functions'
+    #: source the same there, `changed_functions`) keep the status those trees' tests gave them
     same_mutants_as: list[str] = field(default_factory=list)
 
 
@@ -1052,7 +1051,7 @@ def merged(fresh: list[Mutant], record: StageRecord | None, commit: str, same_as
            ) -> list[Mutant]:
     """A stage's mutants as its work directory has them, each one it did not run (a resumed copy runs only
     those the record had not; a rechecked one, those no test had detected) given the record's status and
-    diff, if the record is of the same commit or of one in `same_as` (the same mutated files)."""
+    diff, if the record is of the same commit or of one in `same_as` (`StageRecord.same_mutants_as`)."""
     if record is None or (record.commit != commit and record.commit not in same_as):
         return fresh
     for m in fresh:
@@ -1074,10 +1073,10 @@ def recorded_mutants(name: str, record: StageRecord) -> list[Mutant]:
     return out
 
 
-def recreate_stage(sdir: Path, record: StageRecord, same_as: list[str] | None = None) -> None:
+def recreate_stage(sdir: Path, record: StageRecord) -> None:
     """The stage's work directory afresh: the tree of the commit it copied (git archive), its files to
-    mutate and its tests, as the record names them; `same_as`: the earlier commits with the same mutated
-    files whose results it keeps (tree.json, for `merged`)."""
+    mutate and its tests, as the record names them, and the earlier commits whose results it keeps
+    (tree.json, for `merged`)."""
     if record.commit.endswith("+changes") or record.commit == "unknown":
         raise SystemExit(f"{sdir.name}: the record's run copied a tree with uncommitted changes "
                          f"({record.commit}): it cannot be resumed; run the stage afresh")
@@ -1091,8 +1090,8 @@ def recreate_stage(sdir: Path, record: StageRecord, same_as: list[str] | None = 
     subprocess.run(["tar", "-x", "-C", str(sdir)], input=archive.stdout, check=True)
     write_config(sdir, "only_mutate", record.only_mutate)
     write_config(sdir, "pytest_add_cli_args_test_selection", record.tests)
-    (sdir / "tree.json").write_text(json.dumps({"commit": record.commit, "same_mutants_as": same_as or
-                                                record.same_mutants_as}), encoding="utf-8")
+    (sdir / "tree.json").write_text(json.dumps({"commit": record.commit, "same_mutants_as": record.same_mutants_as}),
+                                    encoding="utf-8")
 
 
 def _functions(text: str, module: str) -> tuple[dict[str, str], str]:
@@ -1141,8 +1140,9 @@ def changed_functions(old: str, new: str, files: list[str]) -> set[str]:
 
 
 def _of(mutant: str, functions: set[str]) -> bool:
+    """Whether `mutant` is of one of `functions` (names or globs, `changed_functions`)."""
     function = mutant.rsplit("__mutmut_", 1)[0]
-    return any(function == g or (g.endswith(".*") and function.startswith(g[:-1])) for g in functions)
+    return any(fnmatch.fnmatchcase(function, g) for g in functions)
 
 
 def recheck_record(record: StageRecord, head: str) -> tuple[StageRecord, set[str]]:
@@ -1426,7 +1426,7 @@ def render(summary: Summary, command: str) -> str:
         "",
         *(f"- {name} (the tree of commit {summary.commits.get(name, 'unknown')}"
           + (f"; the mutants it did not run again keep the results of the trees of "
-             f"{', '.join(summary.same_as[name])}, whose mutated files are the same byte for byte"
+             f"{', '.join(summary.same_as[name])}, where their functions' source is the same"
              if summary.same_as.get(name) else "")
           + f", mutmut {summary.seconds.get(name, 0.0) / 60:.1f} min; its modules: "
           f"{', '.join(sorted({m.module for m in mutants if m.stage == name}))}): "
@@ -1519,8 +1519,8 @@ def main(argv: list[str] | None = None) -> int:
                     "selected mutant again; the hand mutants' results are kept with --skip-hand or --rerun-survivors)")
     ap.add_argument("--resume", action="store_true", help="go on with the mutants a stopped run in --workdir did not "
                     "run (the tree must be the one it copied); implies --keep")
-    ap.add_argument("--recheck", action="store_true", help="run again, in a copy of this commit's tree (with its "
-                    "tests), the mutants of each --stage that the record has as not detected, and all those of the "
+    ap.add_argument("--recheck", action="store_true", help="run again, in a copy of HEAD's tree (with its "
+                    "committed tests), the mutants of each --stage that the record has as not detected, and all those of the "
                     "functions whose source differs from the recorded commit's; the others keep the record's status")
     ap.add_argument("--skip-hand", action="store_true",
                     help="do not run the hand mutants (reuse an earlier run's in --workdir, if any)")
@@ -1582,8 +1582,6 @@ def main(argv: list[str] | None = None) -> int:
                 names = list(stage.globs)
             took, stopped = run_mutmut(sdir, args.max_children, args.minutes, names, stage.compiled_ik) if names else (
                 0.0, False)
-            if args.recheck:                        # the mutants it left for --resume are still to run
-                stopped = stopped or records[stage.name].stopped
             (sdir / "timing.json").write_text(json.dumps({"seconds": before + took, "stopped": stopped}),
                                               encoding="utf-8")
     dirs = {(d.name if d != work else "all"): (d, globs) for d, globs in stage_dirs(work)}
@@ -1619,7 +1617,8 @@ def main(argv: list[str] | None = None) -> int:
         f" --stage {name}" for name in args.stage or ()) + (
         f" --minutes {args.minutes:g}" if args.minutes else "") + (" --resume" if args.resume else "") + (
         " --keep" if args.keep and not args.resume else "") + (" --rerun-survivors" if args.rerun_survivors else "") + (
-        " --recheck" if args.recheck else "")
+        " --recheck" if args.recheck else "") + (" --skip-hand" if args.skip_hand else "") + (
+        " --report-only" if args.report_only else "")
     # --rerun-survivors: only the hand mutants that had survived ran again
     args.out.write_text(render(summary, command), encoding="utf-8")
     c = score(summary.mutants, summary.hand)
